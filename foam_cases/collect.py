@@ -203,11 +203,11 @@ def main(case, out):
         }
         if report["q_in"] and plan["q"]:
             report["q_in_deviation"] = report["q_in"] / plan["q"] - 1
-        if surface:
-            t_last = max(s[0] for s in surface)
-            last_st = sorted((s for s in surface if s[0] == t_last), key=lambda s: s[1])
-            report["downstream_station_x"] = last_st[-1][1]
-            report["downstream_depth"] = last_st[-1][2] - plan["stations"][-1]["bed"]
+        if surface:  # the depth at the last station, averaged over the same window
+            x_last = max(s[1] for s in surface)
+            tail = [s[2] for s in surface if s[1] == x_last and s[0] >= t_end - STEADY_WINDOW and not math.isnan(s[2])]
+            report["downstream_station_x"] = x_last
+            report["downstream_depth"] = sum(tail) / len(tail) - plan["stations"][-1]["bed"] if tail else None
         tmp = os.path.join(out, "hydraulics.json.tmp")
         with open(tmp, "w") as f:
             json.dump(report, f, indent=2)

@@ -14,10 +14,11 @@
 #include "mps/io/atomic_file.hpp"
 #include "mps/io/checkpoint.hpp"
 #include "mps/io/probe_log.hpp"
-#include "mps/observers/sections.hpp"
 #include "mps/io/run_record.hpp"
 #include "mps/io/snapshot_writer.hpp"
+#include "mps/observers/hydraulics.hpp"
 #include "mps/observers/observers.hpp"
+#include "mps/observers/sections.hpp"
 #include "mps/solver.hpp"
 
 namespace mps {
@@ -99,26 +100,17 @@ RunExit run(const Scene& scene, const RunOptions& opt) {
   const long first_step = solver.clock().step;
   const Real t_start = solver.clock().t, t_end = scene.time.end;
 
-  // Steady (issue 3): the mean upstream depth over the last 5 s differs from its mean over the
-  // 5 s before by less than 0.5 mm: the level no longer drifts (particle noise and a seiche
-  // about the mean are averaged; foam_cases/collect.py uses the same test).
-  int upstream_column = -1;
-  for (std::size_t c = 0; c < probes.columns().size(); ++c)
-    if (probes.columns()[c] == "upstream_depth") upstream_column = static_cast<int>(c);
-  auto steady = [](const std::vector<std::vector<Real>>& rows, int col, Real t) {
-    constexpr Real window = 5.0, drift = 0.0005;
-    if (rows.empty() || t - rows.front()[0] < 2 * window) return false;
-    Real sa = 0, sb = 0;
-    int na = 0, nb = 0;
-    for (auto it = rows.rbegin(); it != rows.rend() && (*it)[0] > t - 2 * window; ++it)
-      if ((*it)[0] > t - window) sa += (*it)[col], ++na;
-      else sb += (*it)[col], ++nb;
-    return na > 0 && nb > 0 && std::abs(sa / na - sb / nb) < drift;
-  };
+  // Steady state and the hydraulics of a channel (observers/hydraulics.hpp).
+  const int upstream_column = probe_column(probes.columns(), "upstream_depth");
+  if (opt.restart) status.steady_at = first_steady_time(probes.rows(), upstream_column);
 
-  while (solver.clock().t < t_end) {
+  auto done = [&] { return solver.clock().t >= t_end || (scene.time.stop_when_steady && status.steady_at >= 0); };
+  while (!done()) {
     if (auto failure = solver.step()) {
-      status = {"diverged", failure->reason, solver.clock().step, solver.clock().t};
+      status.status = "diverged";
+      status.reason = failure->reason;
+      status.failed_step = solver.clock().step;
+      status.failed_time = solver.clock().t;
       probes.write();
       channel.write();
       record();
@@ -132,10 +124,10 @@ RunExit run(const Scene& scene, const RunOptions& opt) {
       probes.add(observers.sample(solver));
       channel.sample(solver);
       pr.next_probe = next_multiple(t, scene.time.probe_interval);
-      if (status.steady_at < 0 && upstream_column >= 0 && steady(probes.rows(), upstream_column, t)) {
+      status.hydraulics = channel_hydraulics(probes.columns(), probes.rows());
+      if (status.steady_at < 0 && is_steady(probes.rows(), upstream_column)) {
         status.steady_at = t;
         record();
-        if (scene.time.stop_when_steady) break;
       }
     }
     if (t >= pr.next_snapshot) {
@@ -154,7 +146,8 @@ RunExit run(const Scene& scene, const RunOptions& opt) {
       probes.write();
       channel.write();
       checkpoint();
-      status = {"stopped", "interrupted by a signal; continue with: mps run --restart " + dir, -1, -1};
+      status.status = "stopped";
+      status.reason = "interrupted by a signal; continue with: mps run --restart " + dir;
       record();
       std::fprintf(stderr, "%smps: stopped at t = %.6g s; checkpoint written to %s/checkpoint.h5\n", opt.progress ? "\n" : "", t, dir.c_str());
       return run_stopped;

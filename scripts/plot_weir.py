@@ -1,103 +1,140 @@
 #!/usr/bin/python3
-"""Weir run: water-surface profile and the u(y), p(y) sections at the last sample time.
+"""Weir runs: water-surface profile and the u(y), p(y) sections, averaged over the last 5 s.
 
-usage: plot_weir.py RUN_DIR [REFERENCE_JSON]
-Reads RUN_DIR/scene.json (resolved), surface.csv, sections.csv, probes.csv and hydraulics.json
-(foam_cases/collect.py writes them; the particle method will write the same files) and writes
-RUN_DIR/weir_profile.png. Pressure is plotted against the hydrostatic rho g (eta - y) of the
-local surface.
+usage: plot_weir.py RUN_DIR [RUN_DIR...] [--reference REF.json] [--out PNG]
+Each RUN_DIR is a particle run (mps run) or a VOF run (scripts/foam_run); both write
+scene.json, probes.csv, surface.csv and sections.csv (DESIGN.md). Several runs of the same
+scene are drawn on the same axes. Every curve is the time average over the last 5 s of its run
+(weir_report.py's window), the surface with a band of one temporal standard deviation. Pressure
+is drawn against the hydrostatic rho g (eta - y) of the averaged local surface; a section's
+profile is drawn where its averaged fluid fraction is at least 0.5. Writes PNG (default
+RUN_DIR/weir_profile.png) and, beside it, the upstream depth against time.
 """
-import csv
-import json
+import math
 import os
 import sys
+from collections import defaultdict
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from weir_report import WINDOW, hydraulics, reference_depth, resolved_scene, rows  # noqa: E402
 
-def rows(path):
-    return [{k: float(v) for k, v in r.items()} for r in csv.DictReader(open(path))]
 
-
-def main(run_dir, ref_path=None):
-    scene = json.load(open(os.path.join(run_dir, "scene.json")))
-    run = json.load(open(os.path.join(run_dir, "run.json")))
-    probes = rows(os.path.join(run_dir, "probes.csv"))
-    hpath = os.path.join(run_dir, "hydraulics.json")
-    if os.path.exists(hpath):  # the VOF side summarises; for a particle run, the last 5 s of probes
-        hyd = json.load(open(hpath))
-    else:
-        t_end = probes[-1]["t"]
-        last = [r["upstream_depth"] for r in probes if r["t"] >= t_end - 5]
-        hyd = {"upstream_depth": sum(last) / len(last)}
-    if "channel" not in scene or "x_in" not in scene["channel"]:  # an mps run keeps the scene as given
-        scene = json.loads(os.popen("%s scene %s" % (os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "build", "bin", "mps"),
-                                                      os.path.join(run_dir, "scene.json"))).read())
-    ch = scene["channel"]
-    rho, g = scene["fluid"]["density"], -scene["gravity"][1]
+def averaged(run_dir):
+    """Time averages over the run's last WINDOW seconds of the surface and the sections."""
     surface = rows(os.path.join(run_dir, "surface.csv"))
-    t_last = max(r["t"] for r in surface)
-    last = sorted((r for r in surface if r["t"] == t_last), key=lambda r: r["x"])
-    eta = {round(r["x"], 6): r["eta"] for r in last}
-    sections = [r for r in rows(os.path.join(run_dir, "sections.csv")) if r["t"] == t_last]
-    ref = json.load(open(ref_path)) if ref_path else None
+    t_end = max(r["t"] for r in surface)
+    acc = defaultdict(list)
+    for r in surface:
+        if r["t"] >= t_end - WINDOW - 1e-9 and not math.isnan(r["eta"]):
+            acc[round(r["x"], 6)].append(r["eta"])
+    xs = sorted(acc)
+    eta = [sum(acc[x]) / len(acc[x]) for x in xs]
+    std = [math.sqrt(sum((v - m) ** 2 for v in acc[x]) / len(acc[x])) for x, m in zip(xs, eta)]
+    sec = defaultdict(lambda: defaultdict(list))
+    for r in rows(os.path.join(run_dir, "sections.csv")):
+        if r["t"] >= t_end - WINDOW - 1e-9:
+            sec[round(r["x"], 6)][round(r["y"], 6)].append((r["alpha"], r["u"], r["p"]))
+    sections = {}
+    for x, col in sec.items():
+        ys = sorted(col)
+        mean = [tuple(sum(v[k] for v in col[y]) / len(col[y]) for k in range(3)) for y in ys]
+        sections[x] = [(y, a, u, p) for y, (a, u, p) in zip(ys, mean) if a >= 0.5]
+    return xs, eta, std, sections, (max(0.0, t_end - WINDOW), t_end)
 
-    xs_sec = scene["sampling"]["sections"]
-    fig = plt.figure(figsize=(13, 8))
-    ax = fig.add_subplot(3, 1, 1)
-    ax.fill_between([ch["x_in"], ch["x_out"]], -0.01, 0, color="0.6")
-    ax.fill_between([0, ch["crest_length"]], 0, ch["weir_height"], color="0.6")
-    ax.plot([r["x"] for r in last], [r["eta"] for r in last], "-", label="water surface (alpha = 0.5)")
-    for x in xs_sec:
-        ax.axvline(x, color="0.8", lw=0.8)
-    if ref:
-        cond = {"free": "free", "tailwater": None}[scene["outflow"]["type"]]
-        key = "free" if scene["outflow"]["type"] == "free" else (
-            "modular_limit" if abs(scene["outflow"]["depth"] - ref["conditions"]["modular_limit"]["tailwater_depth_m"]) < 1e-6 else "submerged")
-        c = ref["conditions"][key]
-        if "upstream_depth_m" in c:
-            ax.plot([scene["sampling"]["upstream_station"]], [c["upstream_depth_m"]], "o", mfc="none", label="Xiao & Jin (2016): upstream depth")
-        if "tailwater_depth_m" in c and cond != "free":
-            ax.axhline(c["tailwater_depth_m"], color="C2", ls=":", lw=1, label="target tailwater")
-    size = "%d cells" % run["cells"] if "cells" in run else "%d particles" % run["particles"]
-    title = "%s, %s, %s, t = %.1f s: upstream depth %.4f m" % (scene["name"], run["method"], size, t_last, hyd["upstream_depth"])
-    ax.set(xlabel="x (m)", ylabel="y (m)", xlim=(ch["x_in"], ch["x_out"]), ylim=(-0.01, ch["height"]), title=title)
-    ax.legend(loc="upper right", fontsize=8)
 
-    for k, x in enumerate(xs_sec):
-        s = sorted((r for r in sections if abs(r["x"] - x) < 1e-9), key=lambda r: r["y"])
-        e = eta.get(round(x, 6))
-        au = fig.add_subplot(3, len(xs_sec), len(xs_sec) + k + 1)
-        au.plot([r["u"] for r in s if r["alpha"] >= 0.5], [r["y"] for r in s if r["alpha"] >= 0.5], "-")
-        au.set(title="x = %g m" % x, xlabel="u (m/s)", ylabel="y (m)" if k == 0 else None, ylim=(0, ch["height"] * 0.75))
-        ap = fig.add_subplot(3, len(xs_sec), 2 * len(xs_sec) + k + 1)
-        ap.plot([r["p"] for r in s if r["alpha"] >= 0.5], [r["y"] for r in s if r["alpha"] >= 0.5], "-", label="p")
-        if e is not None:
-            y0 = s[0]["y"] if s else 0
-            ap.plot([rho * g * (e - y0), 0], [y0, e], "k--", lw=0.8, label="rho g (eta - y)")
-        ap.set(xlabel="p (Pa)", ylabel="y (m)" if k == 0 else None, ylim=(0, ch["height"] * 0.75))
-        if k == 0:
-            ap.legend(fontsize=7)
-    fig.tight_layout()
-    png = os.path.join(run_dir, "weir_profile.png")
+def save(fig, png):
     fig.savefig(png + ".tmp.png", dpi=110)
     os.replace(png + ".tmp.png", png)
 
+
+def main(argv):
+    ref, out, dirs = None, None, []
+    it = iter(argv)
+    for a in it:
+        if a == "--reference":
+            import json
+            ref = json.load(open(next(it)))
+        elif a == "--out":
+            out = next(it)
+        else:
+            dirs.append(a)
+    if not dirs:
+        sys.exit(__doc__)
+    out = out or os.path.join(dirs[0], "weir_profile.png")
+    scene = resolved_scene(dirs[0])
+    ch = scene["channel"]
+    rho, g = scene["fluid"]["density"], -scene["gravity"][1]
+    xs_sec = scene["sampling"]["sections"]
+
+    fig = plt.figure(figsize=(13, 8.5))
+    ax = fig.add_subplot(3, 1, 1)
+    ax.fill_between([ch["x_in"], ch["x_out"]], -0.01, 0, color="0.6")
+    if "weir_height" in ch:
+        ax.fill_between([0, ch["crest_length"]], 0, ch["weir_height"], color="0.6")
+    for x in xs_sec:
+        ax.axvline(x, color="0.85", lw=0.8)
+    axes_u = [fig.add_subplot(3, len(xs_sec), len(xs_sec) + k + 1) for k in range(len(xs_sec))]
+    axes_p = [fig.add_subplot(3, len(xs_sec), 2 * len(xs_sec) + k + 1) for k in range(len(xs_sec))]
+    titles = []
+    for n, d in enumerate(dirs):
+        h = hydraulics(d)
+        xs, eta, std, sections, window = averaged(d)
+        label = "%s %g m (%d %s)" % (h["method"], h["resolution"], h["size"], h["size_kind"])
+        colour = "C%d" % n
+        ax.plot(xs, eta, "-", color=colour, label="%s: upstream %.4f m, downstream %.4f m" % (label, h["upstream_depth"], h["downstream_depth"]))
+        ax.fill_between(xs, [e - s for e, s in zip(eta, std)], [e + s for e, s in zip(eta, std)], color=colour, alpha=0.25, lw=0)
+        titles.append("%s %.0f-%.0f s" % (h["method"], *window))
+
+        def eta_at(x):  # linear between stations (a section need not sit on one)
+            for (xa, ea), (xb, eb) in zip(zip(xs, eta), zip(xs[1:], eta[1:])):
+                if xa <= x <= xb:
+                    return ea + (eb - ea) * (x - xa) / (xb - xa)
+            return None
+        for k, x in enumerate(xs_sec):
+            s = sections.get(round(x, 6), [])
+            axes_u[k].plot([r[2] for r in s], [r[0] for r in s], "-", color=colour)
+            axes_p[k].plot([r[3] for r in s], [r[0] for r in s], "-", color=colour, label=h["method"])
+            e = eta_at(x)
+            if e is not None and s:
+                y0 = s[0][0]
+                axes_p[k].plot([rho * g * (e - y0), 0], [y0, e], "--", color=colour, lw=0.8, label="rho g (eta - y), %s" % h["method"])
+    c = reference_depth(ref, hydraulics(dirs[0])) if ref else None
+    if c:
+        if "upstream_depth_m" in c:
+            ax.plot([scene["sampling"]["upstream_station"]], [c["upstream_depth_m"]], "ko", mfc="none", label="Xiao & Jin (2016): upstream depth")
+        ax.plot([ch["x_out"] - 0.02], [c["tailwater_depth_m"]], "ks", mfc="none",
+                label="Xiao & Jin (2016): %s depth" % ("downstream" if scene["outflow"]["type"] == "free" else "tailwater"))
+    ax.set(xlabel="x (m)", ylabel="y (m)", xlim=(ch["x_in"], ch["x_out"]), ylim=(-0.01, ch["height"]),
+           title="%s: water surface (fluid fraction 0.5), mean and one std over %s" % (scene["name"], ", ".join(titles)))
+    ax.legend(loc="upper right", fontsize=8)
+    for k, x in enumerate(xs_sec):
+        axes_u[k].set(title="x = %g m" % x, xlabel="u (m/s)", ylabel="y (m)" if k == 0 else None, ylim=(0, ch["height"] * 0.75))
+        axes_p[k].set(xlabel="p (Pa)", ylabel="y (m)" if k == 0 else None, ylim=(0, ch["height"] * 0.75))
+        axes_u[k].grid(alpha=0.3)
+        axes_p[k].grid(alpha=0.3)
+    axes_p[0].legend(fontsize=6)
+    fig.tight_layout()
+    save(fig, out)
+
     fig, ax = plt.subplots(figsize=(7, 3))
-    ax.plot([r["t"] for r in probes if "upstream_depth" in r], [r["upstream_depth"] for r in probes], "-")
+    for n, d in enumerate(dirs):
+        p = rows(os.path.join(d, "probes.csv"))
+        ax.plot([r["t"] for r in p], [r["upstream_depth"] for r in p], "-", color="C%d" % n, lw=0.8, label=d)
+    if c and "upstream_depth_m" in c:
+        ax.axhline(c["upstream_depth_m"], color="k", ls=":", lw=1, label="Xiao & Jin (2016)")
     ax.set(xlabel="t (s)", ylabel="upstream depth (m)", title="depth at x = %g m" % scene["sampling"]["upstream_station"])
     ax.grid(alpha=0.3)
+    ax.legend(fontsize=7)
     fig.tight_layout()
-    png2 = os.path.join(run_dir, "upstream_depth.png")
-    fig.savefig(png2 + ".tmp.png", dpi=110)
-    os.replace(png2 + ".tmp.png", png2)
-    print("plots:", png, png2)
+    png2 = os.path.join(os.path.dirname(out) or ".", os.path.splitext(os.path.basename(out))[0] + "_upstream_depth.png")
+    save(fig, png2)
+    print("plots:", out, png2)
 
 
 if __name__ == "__main__":
-    if len(sys.argv) not in (2, 3):
-        sys.exit(__doc__)
-    main(*sys.argv[1:])
+    main(sys.argv[1:])

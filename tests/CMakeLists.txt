@@ -14,6 +14,7 @@ add_executable(unit_tests
   test_fluid_fraction.cpp
   test_health.cpp
   test_sps.cpp
+  test_hydraulics.cpp
 )
 target_link_libraries(unit_tests PRIVATE mps GTest::gtest GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE WEIRLAB_TEST_TMP="${CMAKE_BINARY_DIR}/test_tmp")

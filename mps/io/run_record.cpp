@@ -33,6 +33,18 @@ void write_run_record(const std::string& path, const Solver& solver, int threads
                             {"returned_volume", DL2 * solver.outflow()->state().returned},
                             {"volume_units", "m^2 per unit breadth (DL^2 per particle); probes.csv has them in time"}};
     j["steady_at"] = st.steady_at >= 0 ? nlohmann::ordered_json(st.steady_at) : nlohmann::ordered_json(nullptr);
+    if (const auto& h = st.hydraulics) {  // the keys of the VOF side's hydraulics.json
+      j["hydraulics"] = {{"upstream_station_x", s.sampling->upstream_station},
+                         {"upstream_depth", h->upstream_depth},
+                         {"upstream_depth_range", nlohmann::ordered_json::array({h->upstream_depth_min, h->upstream_depth_max})},
+                         {"averaging_window_s", nlohmann::ordered_json::array({h->t0, h->t1})},
+                         {"steady", st.steady_at >= 0},
+                         {"q_target", s.q()},
+                         {"q_in", h->q_in},
+                         {"q_out", h->q_out},
+                         {"q_in_deviation", h->q_in / s.q() - 1},
+                         {"q_out_deviation", h->q_out / s.q() - 1}};
+    }
   }
   j["threads"] = threads;
   j["wall_seconds"] = wall_seconds;

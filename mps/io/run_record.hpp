@@ -1,7 +1,9 @@
 #pragma once
 // run.json (DESIGN.md contract, both methods): what ran, on what, how long, and how it ended.
+#include <optional>
 #include <string>
 
+#include "mps/observers/hydraulics.hpp"
 #include "mps/solver.hpp"
 
 namespace mps {
@@ -12,6 +14,7 @@ struct RunStatus {
   long failed_step = -1;
   Real failed_time = -1;
   Real steady_at = -1;             // when the upstream depth became steady (a channel), or -1
+  std::optional<ChannelHydraulics> hydraulics;  // a channel: the last 5 s of its probes
 };
 
 void write_run_record(const std::string& path, const Solver& solver, int threads, double wall_seconds,
