@@ -17,6 +17,7 @@ find_package(nlohmann_json 3 REQUIRED)
 add_compile_options(-Wall -Wextra -Wpedantic)
 
 add_subdirectory(mps)
+add_subdirectory(compare)
 
 include(CTest)
 if(BUILD_TESTING)

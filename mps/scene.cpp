@@ -297,6 +297,12 @@ Scene parse_scene(const json& j, const std::string& file) {
       sa.sections.push_back(v.get<Real>());
     });
     sa.upstream_station = sm->number("upstream_station", along, "m (where the upstream depth is read)");
+    sa.reference_condition = sm->text("reference_condition", std::string());
+    if (sm->has("averaging_window")) {
+      const Vec2 w = sm->vec2("averaging_window", Range{0, 1e9}, "s");
+      if (w.y <= w.x) top.fail("sampling.averaging_window", "[t0, t1] with t1 > t0 (s), got [" + fmt(w.x) + ", " + fmt(w.y) + "]");
+      sa.averaging_window = std::pair{w.x, w.y};
+    }
     sm->finish();
     if (sa.upstream_station >= 0) top.fail("sampling.upstream_station", "an x upstream of the weir face (< 0), got " + fmt(sa.upstream_station));
     s.sampling = sa;
@@ -570,6 +576,8 @@ nlohmann::ordered_json resolved_json(const Scene& s) {
       sa["stations"] = {{"from", s.sampling->stations_from}, {"to", s.sampling->stations_to}, {"spacing", s.sampling->stations_spacing}};
     sa["sections"] = s.sampling->sections;
     sa["upstream_station"] = s.sampling->upstream_station;
+    if (!s.sampling->reference_condition.empty()) sa["reference_condition"] = s.sampling->reference_condition;
+    if (const auto& w = s.sampling->averaging_window) sa["averaging_window"] = {w->first, w->second};
     j["sampling"] = sa;
   }
   {

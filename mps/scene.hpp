@@ -81,6 +81,8 @@ struct Scene {
     Real stations_from = 0, stations_to = 0, stations_spacing = 0;  // m
     std::vector<Real> sections;                                     // x, m
     Real upstream_station = 0;  // x where the upstream depth is read (steadiness, reports)
+    std::string reference_condition;  // the reference file's condition this scene reproduces ("free", ...), or empty
+    std::optional<std::pair<Real, Real>> averaging_window;  // s; compare's time averages (default: steady to end)
   };
   std::optional<Sampling> sampling;
 

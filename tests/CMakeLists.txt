@@ -15,8 +15,9 @@ add_executable(unit_tests
   test_health.cpp
   test_sps.cpp
   test_hydraulics.cpp
+  test_compare.cpp
 )
-target_link_libraries(unit_tests PRIVATE mps GTest::gtest GTest::gtest_main)
+target_link_libraries(unit_tests PRIVATE mps compare_lib GTest::gtest GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE WEIRLAB_TEST_TMP="${CMAKE_BINARY_DIR}/test_tmp")
 include(GoogleTest)
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1)

@@ -1,0 +1,15 @@
+# compare: both methods' results on common sections, and their agreement (DESIGN.md).
+add_library(compare_lib
+  csv_table.cpp
+  run_results.cpp
+  time_average.cpp
+  profile.cpp
+  metrics.cpp
+  comparison.cpp
+  writers.cpp
+)
+target_link_libraries(compare_lib PUBLIC mps)
+
+add_executable(compare_cli main.cpp)
+set_target_properties(compare_cli PROPERTIES OUTPUT_NAME compare)
+target_link_libraries(compare_cli PRIVATE compare_lib)

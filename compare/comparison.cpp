@@ -1,0 +1,177 @@
+#include "compare/comparison.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "compare/errors.hpp"
+#include "compare/profile.hpp"
+
+namespace compare {
+namespace {
+
+std::string fmt(Real v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+std::vector<Real> scene_stations(const mps::Scene& scene) {
+  const auto& sa = *scene.sampling;
+  std::vector<Real> xs;
+  if (!sa.stations) return xs;
+  const long n = std::lround((sa.stations_to - sa.stations_from) / sa.stations_spacing);
+  for (long k = 0; k <= n; ++k) xs.push_back(sa.stations_from + k * sa.stations_spacing);
+  return xs;
+}
+
+}  // namespace
+
+Real bed_at(const mps::Scene& scene, Real x) {
+  if (!scene.channel) return 0;
+  const auto& c = *scene.channel;
+  return c.weir_height > 0 && x >= -1e-9 && x <= c.crest_length + 1e-9 ? c.weir_height : Real(0);
+}
+
+Reference read_reference(const std::string& path, const mps::Scene& scene) {
+  std::ifstream in(path);
+  if (!in) throw CompareError(path, "(file)", "a reference data file (JSON) (not found or not readable)");
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(in);
+  } catch (const std::exception& e) {
+    throw CompareError(path, "(file)", std::string("JSON (") + e.what() + ")");
+  }
+  const std::string cond = scene.sampling ? scene.sampling->reference_condition : "";
+  if (cond.empty())
+    throw CompareError(scene.file, "sampling.reference_condition", "the condition of " + path + " this scene reproduces (a key of its \"conditions\")");
+  if (!j.contains("conditions") || !j["conditions"].contains(cond)) {
+    std::string have;
+    if (j.contains("conditions"))
+      for (auto it = j["conditions"].begin(); it != j["conditions"].end(); ++it) have += (have.empty() ? "" : ", ") + it.key();
+    throw CompareError(path, "conditions." + cond, "the condition " + scene.file + " names (the file has: " + have + ")");
+  }
+  const auto& c = j["conditions"][cond];
+  Reference r{j.value("source", path), path, cond, {}};
+  const auto& sa = *scene.sampling;
+  if (c.contains("upstream_depth_m")) {
+    const Real x = sa.upstream_station;
+    r.surface.push_back({"upstream depth", x, bed_at(scene, x) + c["upstream_depth_m"].get<Real>()});
+  }
+  if (c.contains("tailwater_depth_m") && sa.stations) {
+    const Real x = scene_stations(scene).back();
+    r.surface.push_back({cond == "free" ? "downstream depth" : "tailwater depth", x, bed_at(scene, x) + c["tailwater_depth_m"].get<Real>()});
+  }
+  if (r.surface.empty()) throw CompareError(path, "conditions." + cond, "an upstream_depth_m or tailwater_depth_m");
+  return r;
+}
+
+Comparison compare_runs(const mps::Scene& scene, const std::vector<RunResults>& runs, const std::optional<Reference>& reference) {
+  Comparison c;
+  c.reference = reference;
+  c.stations = scene_stations(scene);
+  for (const Real x : c.stations) c.station_bed.push_back(bed_at(scene, x));
+  const Real rho = scene.fluid.density, g = std::hypot(scene.gravity.x, scene.gravity.y);
+  const auto& xs_sec = scene.sampling->sections;
+
+  // Each method: its window, its averaged surface and sections on its own heights.
+  struct Own { Averaged eta; std::vector<Averaged> alpha, u, p; };
+  std::vector<Own> own;
+  for (const RunResults& r : runs) {
+    MethodProfiles m;
+    m.info = r.info;
+    m.window = averaging_window(scene, r.info, r.surface.eta);
+    Own o{time_average(r.surface.eta, m.window), {}, {}, {}};
+    for (const Real x : c.stations) {
+      m.eta.push_back(interpolate_linear(r.surface.x, o.eta.mean, x));
+      m.eta_std.push_back(interpolate_linear(r.surface.x, o.eta.std, x));
+    }
+    const Real xu = scene.sampling->upstream_station, xd = c.stations.empty() ? xu : c.stations.back();
+    m.upstream_depth = interpolate_linear(r.surface.x, o.eta.mean, xu) - bed_at(scene, xu);
+    m.upstream_depth_std = interpolate_linear(r.surface.x, o.eta.std, xu);
+    m.downstream_depth = interpolate_linear(r.surface.x, o.eta.mean, xd) - bed_at(scene, xd);
+    for (const SectionSamples& s : r.sections) {
+      o.alpha.push_back(time_average(s.alpha, m.window));
+      o.u.push_back(time_average(s.u, m.window));
+      o.p.push_back(time_average(s.p, m.window));
+    }
+    for (std::size_t k = 0; k < xs_sec.size(); ++k) {
+      SectionProfile sp;
+      sp.x = xs_sec[k];
+      sp.bed = bed_at(scene, sp.x);
+      sp.eta = interpolate_linear(r.surface.x, o.eta.mean, sp.x);
+      if (!std::isfinite(sp.eta))
+        throw CompareError(r.info.dir + "/surface.csv", "eta", "a water surface above section x = " + fmt(sp.x) + " m in the window (the stations must span the sections)");
+      m.sections.push_back(sp);
+    }
+    c.methods.push_back(std::move(m));
+    own.push_back(std::move(o));
+  }
+
+  // Common heights on each section: from the bed to the lower averaged surface, every
+  // max(spacing), where every method's averaged fluid fraction is at least 0.5.
+  for (std::size_t k = 0; k < xs_sec.size(); ++k) {
+    Real h = 0, lo = -1e9, hi = 1e9;
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      const auto& y = runs[i].sections[k].y;
+      h = std::max(h, spacing(y));
+      lo = std::max(lo, y.front());
+      // the highest sample of this method that is wet and below its surface: interpolation
+      // between wet samples only
+      Real top = -1e9;
+      for (std::size_t j = 0; j < y.size(); ++j)
+        if (own[i].alpha[k].mean[j] >= 0.5 && y[j] <= c.methods[i].sections[k].eta) top = y[j];
+      hi = std::min(hi, top);
+    }
+    std::vector<Real> ys;
+    for (const Real y : heights(lo, hi, h)) {
+      bool wet = true;
+      for (std::size_t i = 0; i < runs.size(); ++i)
+        wet = wet && interpolate_linear(runs[i].sections[k].y, own[i].alpha[k].mean, y) >= 0.5;
+      if (wet) ys.push_back(y);
+    }
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      SectionProfile& sp = c.methods[i].sections[k];
+      const auto& y = runs[i].sections[k].y;
+      for (const Real yy : ys) {
+        sp.u.push_back(interpolate_linear(y, own[i].u[k].mean, yy));
+        sp.u_std.push_back(interpolate_linear(y, own[i].u[k].std, yy));
+        sp.p.push_back(interpolate_linear(y, own[i].p[k].mean, yy));
+        sp.p_std.push_back(interpolate_linear(y, own[i].p[k].std, yy));
+        sp.p_hydrostatic.push_back(rho * g * (sp.eta - yy));
+      }
+    }
+    c.heights.push_back(std::move(ys));
+  }
+
+  // Metrics: each pair of methods, each method against the reference, pressure against hydrostatics.
+  auto add = [&](std::string q, std::string pair, std::string units, std::span<const Real> a, std::span<const Real> b) {
+    c.metrics.push_back({std::move(q), std::move(pair), std::move(units), error_metrics(a, b)});
+  };
+  for (std::size_t i = 0; i < c.methods.size(); ++i)
+    for (std::size_t j = i + 1; j < c.methods.size(); ++j) {
+      const auto &a = c.methods[i], &b = c.methods[j];
+      const std::string pair = a.info.method + " vs " + b.info.method;
+      add("surface", pair, "m", a.eta, b.eta);
+      for (std::size_t k = 0; k < xs_sec.size(); ++k) {
+        add("u at x = " + fmt(xs_sec[k]) + " m", pair, "m/s", a.sections[k].u, b.sections[k].u);
+        add("p at x = " + fmt(xs_sec[k]) + " m", pair, "Pa", a.sections[k].p, b.sections[k].p);
+      }
+    }
+  for (const auto& m : c.methods) {
+    if (reference) {
+      std::vector<Real> a, b;
+      for (const auto& pt : reference->surface) {
+        a.push_back(interpolate_linear(c.stations, m.eta, pt.x));
+        b.push_back(pt.eta);
+      }
+      add("surface", m.info.method + " vs reference", "m", a, b);
+    }
+    for (std::size_t k = 0; k < xs_sec.size(); ++k)
+      add("p at x = " + fmt(xs_sec[k]) + " m", m.info.method + " vs hydrostatic", "Pa", m.sections[k].p, m.sections[k].p_hydrostatic);
+  }
+  return c;
+}
+
+}  // namespace compare
