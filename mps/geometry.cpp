@@ -1,5 +1,7 @@
 #include "mps/geometry.hpp"
 
+#include <cstdio>
+
 #include <cmath>
 #include <limits>
 #include <unordered_set>
@@ -107,6 +109,27 @@ InitialParticles build_particles(const Scene& scene) {
   w.free_surface.assign(nw, 0);
   w.is_wall.resize(nw);
   for (int k = 0; k < nw; ++k) w.is_wall[k] = w.kind[k] == static_cast<std::uint8_t>(Kind::wall);
+  return out;
+}
+
+std::vector<std::string> off_lattice_walls(const Scene& scene) {
+  std::vector<std::string> out;
+  const Real DL = scene.mps.DL, tol = 1e-3 * DL;
+  const Box& d = scene.particle_domain;
+  for (const Box& w : scene.particle_walls) {
+    const Box b = lattice_box(w, DL);
+    // a face on or beyond the domain's edge faces no fluid
+    auto off = [&](Real lattice, Real face, Real lo, Real hi) { return face > lo + tol && face < hi - tol && std::abs(lattice - face) > tol; };
+    if (!(off(b.min.x, w.min.x, d.min.x, d.max.x) || off(b.max.x, w.max.x, d.min.x, d.max.x) ||
+          off(b.min.y, w.min.y, d.min.y, d.max.y) || off(b.max.y, w.max.y, d.min.y, d.max.y)))
+      continue;
+    char buf[320];
+    std::snprintf(buf, sizeof buf,
+                  "the solid [%g, %g] x [%g, %g] m is represented by particles as [%g, %g] x [%g, %g] m: its faces are not "
+                  "whole multiples of DL = %g m (choose DL to divide them)",
+                  w.min.x, w.max.x, w.min.y, w.max.y, b.min.x, b.max.x, b.min.y, b.max.y, DL);
+    out.push_back(buf);
+  }
   return out;
 }
 

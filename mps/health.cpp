@@ -3,18 +3,24 @@
 #include <cmath>
 #include <cstdio>
 
+#include "mps/geometry.hpp"
+
 namespace mps {
 
 std::optional<HealthFailure> check_fluid(const Scene& scene, const FluidParticles& f, Real n0) {
   // One pass in parallel finds the first offending particle of each kind; the message is built once.
   enum Problem { none = 0, not_finite, outside, in_wall, dense };
   const int np = f.size();
-  // A fluid particle has crossed a wall when it is past the wall-particle layer, DL/2 inside the
-  // solid's faces (its centre closer than DL/2 to the face is a squeezed film, not a crossing).
-  const Real h = scene.mps.DL / 2;
+  // A fluid particle has crossed a wall when it is past the wall-particle layer: inside the
+  // rectangle the solid's lattice points fill (geometry.hpp, lattice_box; the wall particles sit
+  // DL/2 inside its faces) by more than DL/2. Closer to the face it is a squeezed film, which
+  // collisions push back.
+  const Real DL = scene.mps.DL, h = DL / 2;
   auto past_wall_layer = [&](Real x, Real y) {
-    for (const Box& w : scene.particle_walls)
-      if (x > w.min.x + h && x < w.max.x - h && y > w.min.y + h && y < w.max.y - h) return true;
+    for (const Box& w : scene.particle_walls) {
+      const Box b = lattice_box(w, DL);
+      if (x > b.min.x + h && x < b.max.x - h && y > b.min.y + h && y < b.max.y - h) return true;
+    }
     return false;
   };
   int worst = np, problem = none;

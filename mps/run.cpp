@@ -59,6 +59,7 @@ RunExit run(const Scene& scene, const RunOptions& opt) {
   fs::create_directories(opt.out_dir);
   const std::string dir = opt.out_dir, hash = scene_hash(scene);
 
+  for (const std::string& w : off_lattice_walls(scene)) std::fprintf(stderr, "warning: %s: walls: %s\n", scene.file.c_str(), w.c_str());
   Solver solver(scene, build_particles(scene));
   Observers observers(scene);
   ProbeLog probes(dir + "/probes.csv", observers.columns());

@@ -43,6 +43,32 @@ TEST_F(Health, PassedTheWallLayer) {
   EXPECT_EQ(failure(), "(healthy)");
 }
 
+TEST(HealthWeir, WallLayerWhereTheFaceIsOffTheLattice) {
+  // The crest at P = 0.076 m is 15.2 DL at DL = 5 mm: its top wall particles sit at 0.0725 m
+  // (the lattice point below the face), the particles represent a crest at 0.075 m.
+  SceneOverrides at_5mm;
+  at_5mm.resolution = 0.005;
+  const Scene scene = read_scene_file(test::source_path("scenes/weir_free.json"), at_5mm);
+  const Real DL = scene.mps.DL;
+  const Box crest = lattice_box({{0, -1}, {0.076, 0.076}}, DL);
+  EXPECT_NEAR(crest.max.y, 0.075, 1e-12);
+  EXPECT_NEAR(crest.max.x, 0.075, 1e-12);
+  EXPECT_NEAR(crest.min.x, 0.0, 1e-12);
+  const InitialParticles init = build_particles(scene);
+  Real top = -1;
+  for (int k = 0; k < init.wall.size(); ++k)
+    if (init.wall.x[k] > 0.01 && init.wall.x[k] < 0.06) top = std::max(top, init.wall.y[k]);
+  EXPECT_NEAR(top, 0.0725, 1e-12);  // the crest's wall-particle layer
+  FluidParticles f = init.fluid;
+  f.n.assign(f.size(), 3.0);
+  f.x[0] = 0.035;
+  f.y[0] = 0.0735;  // 1 mm above the wall layer, inside the geometric crest by DL/2
+  EXPECT_FALSE(check_fluid(scene, f, 3.0).has_value());
+  f.y[0] = 0.0715;  // below the wall layer
+  ASSERT_TRUE(check_fluid(scene, f, 3.0).has_value());
+  EXPECT_NE(check_fluid(scene, f, 3.0)->reason.find("crossed the wall-particle layer"), std::string::npos);
+}
+
 TEST_F(Health, DensityBlowUp) {
   f.n[11] = 1.31 * n0;  // mps.health.max_density_ratio defaults to 1.3
   EXPECT_NE(failure().find("number density n/n0 = 1.31 of fluid particle 11"), std::string::npos) << failure();

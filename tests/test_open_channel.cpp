@@ -91,11 +91,11 @@ TEST(PlainChannel, APoolTooSmallForTheBuffersIsASceneError) {
 namespace mps {
 namespace {
 
-// The coarse setting of the weir (DL = 1 cm) runs its first seconds without divergence, the
+// The coarse setting of the weir (DL = 9.5 mm: P = L = 8 DL) runs its first seconds without divergence, the
 // particle count conserved, with the water over the crest and the samples written.
 TEST(WeirCoarse, RunsConservingParticles) {
   SceneOverrides ov;
-  ov.resolution = 0.01;
+  ov.resolution = 0.0095;
   ov.end_time = 2.0;
   const Scene s = read_scene_file(test::source_path("scenes/weir_free.json"), ov);
   const std::string dir = test::scratch_dir("weir_coarse");
