@@ -91,7 +91,7 @@ const BadScene weir_cases[] = {
     {"crest above the section", [](json& j) { j["channel"]["weir"]["height"] = 0.35; }, "channel.weir.height",
      "a crest below the top of the section, channel.height = 0.3 m, got 0.35"},
     {"crest too short for the wall layers", [](json& j) { j["channel"]["weir"]["crest_length"] = 0.01; j["channel"]["downstream_length"] = 0.9; }, "channel.weir.crest_length",
-     "a crest at least 0.02 m long"},
+     "a crest at least 0.019 m long (1 wall + 3 ghost layers of DL = 0.00475 m)"},
     {"negative discharge", [](json& j) { j["inflow"]["discharge"] = -0.02245; }, "inflow.discharge", "a number > 0 m^3/s"},
     {"tailwater above the domain", [](json& j) { j["outflow"]["depth"] = 0.5; }, "outflow.depth",
      "a level below the top of the section, channel.height = 0.3 m, got 0.5"},
