@@ -25,6 +25,13 @@ inline Box lattice_box(const Box& b, Real DL) {
           {DL * std::ceil(b.max.x / DL - Real(0.5)), DL * std::ceil(b.max.y / DL - Real(0.5))}};
 }
 
+/// The inflow (min.x) and outflow (max.x) sections of a channel as the particles see them: on
+/// the lattice mid-lines next to the first and last fluid columns (x_in = -1 m is -1.00225 m at
+/// DL = 4.75 mm; the reach is longer or shorter by less than DL/2 at each end).
+inline Box open_sections(const Scene& scene) {
+  return lattice_box({{scene.channel->x_in(), 0}, {scene.channel->x_out(), 1}}, scene.mps.DL);
+}
+
 /// One line per solid rectangle whose faces are not on the lattice mid-lines (what the particles
 /// represent differs from the scene by more than DL/1000), for the run to warn about.
 std::vector<std::string> off_lattice_walls(const Scene& scene);

@@ -441,12 +441,13 @@ Scene parse_scene(const json& j, const std::string& file) {
   }
   s.particle_domain = s.domain;
   s.particle_walls = s.walls;
-  if (s.channel) {  // buffer zones beyond both open sections, the bed under them
-    const Real B = s.open_boundary_width();
-    s.particle_domain.min.x -= B;
-    s.particle_domain.max.x += B;
-    s.particle_walls[0].min.x -= B;
-    s.particle_walls[0].max.x += B;
+  if (s.channel) {  // buffer zones beyond both open sections (on the lattice, geometry.hpp open_sections), the bed under them
+    const Real B = s.open_boundary_width() + s.mps.DL, DL = s.mps.DL;
+    const Real x_in = DL * (std::floor(s.channel->x_in() / DL - 0.5) + 1), x_out = DL * std::ceil(s.channel->x_out() / DL - 0.5);
+    s.particle_domain.min.x = x_in - B;
+    s.particle_domain.max.x = x_out + B;
+    s.particle_walls[0].min.x = x_in - B;
+    s.particle_walls[0].max.x = x_out + B;
   }
   if (s.foam) {
     const Real span = std::min(s.domain.width(), s.domain.height());

@@ -1,5 +1,7 @@
 #include "mps/solver.hpp"
 
+#include "mps/geometry.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -90,8 +92,11 @@ Solver::Solver(const Scene& scene, InitialParticles particles)
     scratch_u8_.reserve(total_particles_);
     const auto& c = *scene.channel;
     const Real B = scene.open_boundary_width(), rho_g = scene.fluid.density * std::hypot(scene.gravity.x, scene.gravity.y);
-    inflow_.emplace(c.x_in(), B, scene.mps.DL, scene.q(), scene.inflow->initial_depth, rho_g);
-    outflow_.emplace(c.x_out(), B, scene.mps.DL, scene.q(), scene.outflow->tailwater, scene.outflow->depth, rho_g, total_particles_);
+    // The open sections on the lattice mid-lines beside the first and last fluid columns
+    // (geometry.hpp, lattice_box), so the buffer columns continue the fluid lattice DL apart.
+    const Box reach = open_sections(scene);
+    inflow_.emplace(reach.min.x, B, scene.mps.DL, scene.q(), scene.inflow->initial_depth, rho_g);
+    outflow_.emplace(reach.max.x, B, scene.mps.DL, scene.q(), scene.outflow->tailwater, scene.outflow->depth, rho_g, total_particles_);
     auto e = inflow_->fill(fluid_, pool_);
     if (!e) e = outflow_->fill(fluid_, pool_);
     if (e) throw SceneError(scene.file, "mps.storage_particles", "enough particles to fill the open boundaries' buffers (" + *e + ")");
@@ -303,7 +308,7 @@ void Solver::settle_(Real dt) {
 // 5. Open boundaries: the inflow buffer moves and releases, the outflow returns to the pool.
 void Solver::open_boundaries_(Real dt) {
   if (auto e = inflow_->step(fluid_, pool_, dt, ramp_at_(clock_.t))) boundary_failure_ = e;
-  if (auto e = outflow_->step(fluid_, pool_, dt)) boundary_failure_ = e;
+  if (auto e = outflow_->step(fluid_, pool_, dt, ramp_at_(clock_.t))) boundary_failure_ = e;
 }
 
 // 6. dt = min( cfl DL/(c0 + u_max), viscous DL^2/nu, force sqrt(DL/|a|_max) ).

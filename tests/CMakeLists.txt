@@ -16,6 +16,7 @@ add_executable(unit_tests
   test_sps.cpp
   test_hydraulics.cpp
   test_compare.cpp
+  test_mls.cpp
 )
 target_link_libraries(unit_tests PRIVATE mps compare_lib GTest::gtest GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE WEIRLAB_TEST_TMP="${CMAKE_BINARY_DIR}/test_tmp")

@@ -91,6 +91,41 @@ TEST(PlainChannel, APoolTooSmallForTheBuffersIsASceneError) {
 namespace mps {
 namespace {
 
+// The same channel ending in a subcritical tailwater of 0.10 m (tests/scenes/tailwater_channel.json,
+// Froude number 0.57): frictionless and horizontal, it runs uniform at the tailwater depth, so
+// the water must rise from the initial 0.08 m to 0.10 m everywhere, while the outflow passes q.
+const test::SceneRun& tailwater() { return test::run_once("tests/scenes/tailwater_channel.json", "tailwater_channel"); }
+
+TEST(TailwaterChannel, HoldsTheTailwaterLevel) {
+  ASSERT_EQ(tailwater().status, run_completed);
+  const double h_t = 0.10, t0 = 8.0;  // the last 4 s
+  const auto s = test::read_csv(tailwater().dir + "/surface.csv");
+  const auto t = s.column("t"), x = s.column("x"), eta = s.column("eta");
+  double at_outlet = 0, n = 0;
+  for (std::size_t k = 0; k < t.size(); ++k)
+    if (t[k] >= t0 && std::abs(x[k] - 0.55) < 1e-9) at_outlet += eta[k], ++n;
+  ASSERT_GT(n, 0);
+  EXPECT_NEAR(at_outlet / n, h_t, 0.002) << "depth 5 cm upstream of the outflow section";
+  const auto p = test::read_csv(tailwater().dir + "/probes.csv");
+  const auto tp = p.column("t"), h = p.column("upstream_depth");
+  double up = 0, m = 0;
+  for (std::size_t k = 0; k < tp.size(); ++k)
+    if (tp[k] >= t0) up += h[k], ++m;
+  EXPECT_NEAR(up / m, h_t, 0.002) << "uniform flow: the upstream depth is the tailwater's";
+}
+
+TEST(TailwaterChannel, PassesTheDischargeAndConservesParticles) {
+  const auto p = test::read_csv(tailwater().dir + "/probes.csv");
+  const auto t = p.column("t"), vin = p.column("volume_in"), vout = p.column("volume_out");
+  const auto active = p.column("active"), stored = p.column("stored");
+  const double q = tailwater().scene.q(), t0 = 8.0, t1 = 12.0;
+  const double q_in = (test::interpolate(t, vin, t1) - test::interpolate(t, vin, t0)) / (t1 - t0);
+  const double q_out = (test::interpolate(t, vout, t1) - test::interpolate(t, vout, t0)) / (t1 - t0);
+  EXPECT_NEAR(q_in / q - 1, 0.0, 0.01) << "delivered " << q_in;
+  EXPECT_NEAR(q_out / q - 1, 0.0, 0.01) << "passed " << q_out;
+  for (std::size_t k = 0; k < active.size(); ++k) EXPECT_EQ(active[k] + stored[k], active[0] + stored[0]) << "row " << k;
+}
+
 // The coarse setting of the weir (DL = 9.5 mm: P = L = 8 DL) runs its first seconds without divergence, the
 // particle count conserved, with the water over the crest and the samples written.
 TEST(WeirCoarse, RunsConservingParticles) {

@@ -17,27 +17,32 @@ int Outflow::column_count() const { return std::max(1, static_cast<int>(std::lro
 Real Outflow::velocity() const { return q_ / (column_count() * DL_); }
 
 std::optional<std::string> Outflow::draw_column_(FluidParticles& f, StoragePool& pool, Real x) {
-  if (auto e = draw_buffer_column(f, pool, x, column_count(), DL_, velocity(), Role::outflow, "tailwater")) return e;
+  if (auto e = draw_buffer_column(f, pool, x, column_count(), DL_, 0, Role::outflow, "tailwater")) return e;  // step() sets u
   s_.lead_x = x;
   return std::nullopt;
 }
 
+// The buffer's columns at the start, DL apart from x_out + DL/2: DL from the fluid's last
+// column at x_out - DL/2 (solver.cpp puts x_out on the lattice).
+bool Outflow::room_for_column_() const { return s_.lead_x - DL_ > x_out_ + (0.5 - 1e-6) * DL_; }
+
 std::optional<std::string> Outflow::fill(FluidParticles& f, StoragePool& pool) {
   if (!tailwater_) return std::nullopt;
-  while (s_.lead_x - DL_ > x_out_)
+  while (room_for_column_())
     if (auto e = draw_column_(f, pool, s_.lead_x - DL_)) return e;
   return std::nullopt;
 }
 
-std::optional<std::string> Outflow::step(FluidParticles& f, StoragePool& pool, Real dt) {
-  const Real U = velocity();
+std::optional<std::string> Outflow::step(FluidParticles& f, StoragePool& pool, Real dt, Real ramp) {
+  const Real U = ramp * velocity();  // from rest, with the inflow's start-up ramp
   const int n = f.size();
   leaving_.clear();
   for (int i = 0; i < n; ++i) {
     const auto role = static_cast<Role>(f.role[i]);
     if (role == Role::fluid && f.x[i] > x_out_) {
-      leaving_.push_back(i);
-      ++s_.returned;
+      ++s_.returned;  // it has left the reach
+      if (tailwater_) f.role[i] = static_cast<std::uint8_t>(Role::outflow);  // joins the tailwater buffer
+      else leaving_.push_back(i);
     } else if (role == Role::outflow) {
       f.u[i] = U;
       f.v[i] = 0;
@@ -50,10 +55,7 @@ std::optional<std::string> Outflow::step(FluidParticles& f, StoragePool& pool, R
     pool.put(f.id[*it]);
     f.remove(*it);
   }
-  if (!tailwater_) return std::nullopt;
-  s_.lead_x += U * dt;
-  while (s_.lead_x - DL_ > x_out_)
-    if (auto e = draw_column_(f, pool, s_.lead_x - DL_)) return e;
+  if (tailwater_) s_.lead_x += U * dt;
   return std::nullopt;
 }
 

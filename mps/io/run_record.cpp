@@ -1,5 +1,7 @@
 #include "mps/io/run_record.hpp"
 
+#include "mps/geometry.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include "mps/io/atomic_file.hpp"
@@ -29,6 +31,8 @@ void write_run_record(const std::string& path, const Solver& solver, int threads
     j["particles_by_kind"]["stored"] = solver.pool().stored();
     j["open_boundaries"] = {{"total_particles", solver.total_particles()},
                             {"q_target", s.q()},
+                            {"inflow_section_x", open_sections(s).min.x},
+                            {"outflow_section_x", open_sections(s).max.x},
                             {"delivered_volume", DL2 * solver.inflow()->state().released},
                             {"returned_volume", DL2 * solver.outflow()->state().returned},
                             {"volume_units", "m^2 per unit breadth (DL^2 per particle); probes.csv has them in time"}};

@@ -4,7 +4,7 @@
 #include <limits>
 
 #include "mps/observers/fluid_fraction.hpp"
-#include "mps/observers/shepard.hpp"
+#include "mps/observers/mls.hpp"
 #include "mps/operators/weight_function.hpp"
 
 namespace mps {
@@ -40,9 +40,9 @@ void ChannelSampler::sample(const Solver& solver) {
   for (const Real x : sa.sections) {
     for (Real y = solid_top_(x) + 0.25 * DL; y < top; y += 0.5 * DL) {
       const Real alpha = F.at({x, y});
-      const ShepardSums sums = shepard_sums(f, w, {x, y});
-      const bool wet = alpha > 0 && sums.w > 0;
-      sections_.add({t, x, y, alpha, wet ? sums.u / sums.w : nan, wet ? sums.v / sums.w : nan, wet ? sums.p / sums.w : nan});
+      const MlsValue m = mls_interpolate(f, w, {x, y});
+      const bool wet = alpha > 0 && m.weight > 0;
+      sections_.add({t, x, y, alpha, wet ? m.u : nan, wet ? m.v : nan, wet ? m.p : nan});
     }
   }
 }

@@ -7,8 +7,9 @@
 //                 vertical line from the top of the section to the bed or crest (the definition
 //                 a VOF alpha = 0.5 surface uses)
 //   sections.csv  t, x, y, alpha, u, v, p: on each section, points DL/2 apart from the bed or
-//                 crest to the top; alpha the fluid fraction, u, v, p Shepard-interpolated
-//                 from the fluid particles, sum_j f_j w_ij / sum_j w_ij (NaN where alpha = 0)
+//                 crest to the top; alpha the fluid fraction, u, v, p interpolated from the
+//                 fluid particles by linear moving least squares (mls.hpp: exact for a linear
+//                 field, also beside the bed and the surface; NaN where alpha = 0)
 #include <string>
 
 #include "mps/io/probe_log.hpp"
