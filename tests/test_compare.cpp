@@ -211,7 +211,7 @@ TEST(CompareRuns, AgainstTheReferenceDepths) {
   Fixture a;
   a.eta = [](double x, double) { return x < 0 ? 0.173 : 0.05; };  // 2 mm above 0.171 upstream, 2.1 mm above 0.0479 downstream
   const std::vector<RunResults> runs{read_run(a.write("ref"), scene)};
-  const Reference ref = read_reference(source_path("../shared/reference/weir_xiao_jin_2016.json"), scene);
+  const Reference ref = read_reference(source_path("scenes/reference/weir_xiao_jin_2016.json"), scene);
   ASSERT_EQ(ref.surface.size(), 2u);
   EXPECT_DOUBLE_EQ(ref.surface[0].x, -0.5);
   EXPECT_DOUBLE_EQ(ref.surface[0].eta, 0.171);
