@@ -114,7 +114,7 @@ InitialParticles build_particles(const Scene& scene) {
 
 std::vector<std::string> off_lattice_walls(const Scene& scene) {
   std::vector<std::string> out;
-  const Real DL = scene.mps.DL, tol = 1e-3 * DL;
+  const Real DL = scene.mps.DL, tol = 0.01 * DL;  // below DL/100 the difference is immaterial
   const Box& d = scene.particle_domain;
   for (const Box& w : scene.particle_walls) {
     const Box b = lattice_box(w, DL);

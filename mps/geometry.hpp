@@ -33,7 +33,7 @@ inline Box open_sections(const Scene& scene) {
 }
 
 /// One line per solid rectangle whose faces are not on the lattice mid-lines (what the particles
-/// represent differs from the scene by more than DL/1000), for the run to warn about.
+/// represent differs from the scene by more than DL/100), for the run to warn about.
 std::vector<std::string> off_lattice_walls(const Scene& scene);
 
 }  // namespace mps
