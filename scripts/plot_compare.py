@@ -62,7 +62,7 @@ def plot_surface(out, scene, metrics):
         x = [p["x"] for p in s]
         e = [p["eta_" + m] for p in s]
         sd = [p["eta_%s_std" % m] for p in s]
-        label = "%s, %g m (%s), mean %g-%g s" % (m, r["resolution"], size_text(r), *r["window_s"])
+        label = "%s, %g m (%s), mean %.1f-%.1f s" % (m, r["resolution"], size_text(r), *r["window_s"])
         ax.plot(x, e, "-", color=COLOURS.get(m), label=label)
         ax.fill_between(x, [a - b for a, b in zip(e, sd)], [a + b for a, b in zip(e, sd)], color=COLOURS.get(m), alpha=0.25, lw=0)
     ref = metrics.get("reference")
@@ -178,7 +178,7 @@ def report(out, scene, metrics, snapshot_note):
              "## Runs", "", "| method | resolution (m) | size | threads/ranks | wall time (s) | simulated (s) | steady at (s) | window (s) |",
              "|---|---|---|---|---|---|---|---|"]
     for m, r in metrics["runs"].items():
-        lines.append("| %s | %g | %s | %s | %.0f | %.2f | %s | %g-%g |" % (
+        lines.append("| %s | %g | %s | %s | %.0f | %.2f | %s | %.1f-%.1f |" % (
             m, r["resolution"], size_text(r), r.get("threads", r.get("ranks")), r["wall_seconds"], r["time_reached"],
             "%.1f" % r["steady_at"] if r["steady_at"] is not None else "-", *r["window_s"]))
     ref = metrics.get("reference")
