@@ -11,12 +11,6 @@
 namespace compare {
 namespace {
 
-std::string fmt(Real v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
-
 std::vector<Real> scene_stations(const mps::Scene& scene) {
   const auto& sa = *scene.sampling;
   std::vector<Real> xs;

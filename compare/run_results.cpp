@@ -11,12 +11,6 @@
 namespace compare {
 namespace {
 
-std::string fmt(Real v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
-
 RunInfo read_info(const std::string& dir, const mps::Scene& scene) {
   const std::string path = dir + "/run.json";
   std::ifstream in(path);

@@ -1,5 +1,7 @@
 #include "mps/scene.hpp"
 
+#include "mps/geometry.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -442,8 +444,9 @@ Scene parse_scene(const json& j, const std::string& file) {
   s.particle_domain = s.domain;
   s.particle_walls = s.walls;
   if (s.channel) {  // buffer zones beyond both open sections (on the lattice, geometry.hpp open_sections), the bed under them
-    const Real B = s.open_boundary_width() + s.mps.DL, DL = s.mps.DL;
-    const Real x_in = DL * (std::floor(s.channel->x_in() / DL - 0.5) + 1), x_out = DL * std::ceil(s.channel->x_out() / DL - 0.5);
+    const Real B = s.open_boundary_width() + s.mps.DL;
+    const Box sections = open_sections(s);
+    const Real x_in = sections.min.x, x_out = sections.max.x;
     s.particle_domain.min.x = x_in - B;
     s.particle_domain.max.x = x_out + B;
     s.particle_walls[0].min.x = x_in - B;

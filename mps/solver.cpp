@@ -90,7 +90,6 @@ Solver::Solver(const Scene& scene, InitialParticles particles)
     scratch_r_.reserve(total_particles_);
     scratch_i_.reserve(total_particles_);
     scratch_u8_.reserve(total_particles_);
-    const auto& c = *scene.channel;
     const Real B = scene.open_boundary_width(), rho_g = scene.fluid.density * std::hypot(scene.gravity.x, scene.gravity.y);
     // The open sections on the lattice mid-lines beside the first and last fluid columns
     // (geometry.hpp, lattice_box), so the buffer columns continue the fluid lattice DL apart.

@@ -55,7 +55,6 @@ std::optional<std::string> Outflow::step(FluidParticles& f, StoragePool& pool, R
     pool.put(f.id[*it]);
     f.remove(*it);
   }
-  if (tailwater_) s_.lead_x += U * dt;
   return std::nullopt;
 }
 

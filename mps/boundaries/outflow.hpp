@@ -23,7 +23,7 @@
 namespace mps {
 
 struct OutflowState {
-  Real lead_x = 0;  // x of the most upstream buffer column drawn (tailwater; moves with the buffer)
+  Real lead_x = 0;  // x of the most upstream buffer column drawn at the start (tailwater)
   long returned = 0;  // fluid particles that left through the section
 };
 
