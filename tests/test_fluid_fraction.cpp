@@ -1,6 +1,7 @@
 // The free surface as the 0.5 crossing of the kernel-smoothed fluid fraction: on a block of
 // still water (start lattice) of depth h = 0.06 m in a tank, the crossing on a vertical line is
-// at h, in the middle and beside a wall, and along the bed the crossing is the block's edge.
+// at h, in the middle and beside a wall (the cells' definition, foam_cases/collect.py, is tested on
+// the same step in tests/test_collect.py), and along the bed the crossing is the block's edge.
 #include <gtest/gtest.h>
 
 #include "mps/geometry.hpp"
@@ -38,10 +39,16 @@ TEST_F(FluidFractionOnABlock, OneInsideZeroOutside) {
   EXPECT_EQ(F.at({0.16, 0.01}), 0.0);            // dry floor
 }
 
-TEST_F(FluidFractionOnABlock, SurfaceAtTheDepthOfTheBlock) {
-  for (const double x : {0.05, 0.02, 0.001}) {
-    const Vec2 s = F.surface_on_segment({x, 0.001}, {x, 0.14});
-    EXPECT_NEAR(s.y, 0.06, DL / 4) << "at x = " << x;
+// A step in fluid fraction (the block's top at h = 15 DL): mirroring the lattice about y = h swaps
+// fluid and air sites, so F(h) = 1/2 exactly and the crossing is h wherever the DL/4 samples fall.
+TEST_F(FluidFractionOnABlock, StepSurfaceWhereverTheSamplesFall) {
+  for (const double x : {0.05, 0.0213, 0.001}) {
+    EXPECT_NEAR(F.at({x, 0.06}), 0.5, 1e-12) << "at x = " << x;
+    for (const double y0 : {0.0011, 0.0017, 0.0023, 0.0031}) {
+      const Vec2 s = F.surface_on_segment({x, y0}, {x, 0.14});
+      // between samples F is smooth: linear interpolation misses h by < 1e-3 DL
+      EXPECT_NEAR(s.y, 0.06, DL / 100) << "at x = " << x << " from y = " << y0;
+    }
   }
 }
 
