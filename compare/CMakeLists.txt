@@ -6,6 +6,7 @@ add_library(compare_lib
   profile.cpp
   metrics.cpp
   comparison.cpp
+  snapshot.cpp
   writers.cpp
 )
 target_link_libraries(compare_lib PUBLIC mps)

@@ -10,6 +10,7 @@
 
 #include "compare/comparison.hpp"
 #include "compare/errors.hpp"
+#include "compare/snapshot.hpp"
 #include "compare/writers.hpp"
 #include "mps/scene.hpp"
 
@@ -52,7 +53,9 @@ int main(int argc, char** argv) {
     std::optional<compare::Reference> ref;
     if (a.count("--reference")) ref = compare::read_reference(a["--reference"], scene);
     const compare::Comparison c = compare::compare_runs(scene, runs, ref);
-    compare::write_outputs(a["--out"], scene, c);
+    std::optional<compare::Snapshot> snapshot;
+    if (a.count("--mps")) snapshot = compare::pick_snapshot(a["--mps"], c.methods.front().window, a.count("--foam") ? a["--foam"] : "");
+    compare::write_outputs(a["--out"], scene, c, snapshot);
     for (const auto& m : c.metrics)
       std::printf("%-22s %-22s rmse %-10.4g max %-10.4g rel L2 %-8.3g n %d (%s)\n", m.quantity.c_str(), m.pair.c_str(), m.m.rmse,
                   m.m.max_abs, m.m.rel_l2, m.m.n, m.units.c_str());

@@ -23,7 +23,7 @@ std::string cell(Real v) {
   return buf;
 }
 
-oj metrics_json(const mps::Scene& scene, const Comparison& c) {
+oj metrics_json(const mps::Scene& scene, const Comparison& c, const std::optional<Snapshot>& snapshot) {
   oj j;
   j["scene"] = scene.name;
   j["scene_file"] = scene.file;
@@ -49,6 +49,13 @@ oj metrics_json(const mps::Scene& scene, const Comparison& c) {
     for (const auto& p : c.reference->surface) pts.push_back({{"what", p.what}, {"x", p.x}, {"eta", p.eta}});
     j["reference"] = {{"source", c.reference->source}, {"file", c.reference->file}, {"condition", c.reference->condition}, {"surface", pts}};
   }
+  if (snapshot)
+    j["snapshot"] = {{"file", "snapshot.h5"},
+                     {"t", snapshot->particles.t},
+                     {"mps_step", snapshot->particles.step},
+                     {"foam_time", snapshot->foam_time.empty() ? oj(nullptr) : oj(snapshot->foam_time)}};
+  else
+    j["snapshot"] = nullptr;
   j["metrics"] = oj::array();
   for (const auto& e : c.metrics) {
     oj windows = oj::object();
@@ -68,9 +75,10 @@ oj metrics_json(const mps::Scene& scene, const Comparison& c) {
 
 }  // namespace
 
-void write_outputs(const std::string& dir, const mps::Scene& scene, const Comparison& c) {
+void write_outputs(const std::string& dir, const mps::Scene& scene, const Comparison& c, const std::optional<Snapshot>& snapshot) {
   std::filesystem::create_directories(dir);
-  mps::write_file_atomically(dir + "/metrics.json", metrics_json(scene, c).dump(2) + "\n");
+  if (snapshot) write_snapshot(dir + "/snapshot.h5", *snapshot);
+  mps::write_file_atomically(dir + "/metrics.json", metrics_json(scene, c, snapshot).dump(2) + "\n");
 
   std::ostringstream s;
   s << "x,bed";

@@ -5,12 +5,17 @@
 //   surface.csv    x, bed, eta_<method>, eta_<method>_std (the averaged profiles)
 //   sections.csv   x, y, u_<method>, u_<method>_std, p_<method>, p_<method>_std, p_hydrostatic_<method>
 //   profiles.h5    the same arrays: /surface/..., /sections/x=<x>/...
+//   snapshot.h5    the particles at the snapshot time (compare/snapshot.hpp), when there is one;
+//                  metrics.json names its time and the VOF time directory beside it
+#include <optional>
 #include <string>
 
 #include "compare/comparison.hpp"
+#include "compare/snapshot.hpp"
 
 namespace compare {
 
-void write_outputs(const std::string& dir, const mps::Scene& scene, const Comparison& c);
+void write_outputs(const std::string& dir, const mps::Scene& scene, const Comparison& c,
+                   const std::optional<Snapshot>& snapshot = std::nullopt);
 
 }  // namespace compare

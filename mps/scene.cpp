@@ -2,6 +2,7 @@
 
 #include "mps/geometry.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -432,8 +433,15 @@ Scene parse_scene(const json& j, const std::string& file) {
     s.domain = Box{{c.x_in(), -t}, {c.x_out(), c.height}};
     s.walls = {Box{{c.x_in(), -t}, {c.x_out(), 0}}};                 // bed
     if (c.weir_height > 0) s.walls.push_back(Box{{0, 0}, {c.crest_length, c.weir_height}});  // weir
+    // Water at t = 0: the upstream reach to inflow.initial_depth, the downstream reach to the
+    // outflow's level and, when both stand above the crest, the crest to the lower of the two (an
+    // empty crest between two deep pools collapses from both sides and the fronts' collision
+    // throws a jet out of the channel).
     s.fluid_blocks = {Box{{c.x_in(), 0}, {0, s.inflow->initial_depth}},
                       Box{{c.crest_length, 0}, {c.x_out(), s.outflow->depth}}};
+    const Real over_crest = std::min(s.inflow->initial_depth, s.outflow->depth);
+    if (c.weir_height > 0 && over_crest > c.weir_height)
+      s.fluid_blocks.push_back(Box{{0, c.weir_height}, {c.crest_length, over_crest}});
     if (c.weir_height > 0 && c.weir_height < t)
       top.fail("channel.weir.height", "a weir at least " + fmt(t) + " m high (1 wall + " + std::to_string(s.ghost_layers()) +
                                           " ghost layers of DL = " + fmt(s.mps.DL) + " m), got " + fmt(c.weir_height));

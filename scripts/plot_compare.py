@@ -6,13 +6,12 @@ Reads OUT_DIR/metrics.json, surface.csv and sections.csv (written by compare) an
   OUT_DIR/surface.png    water surface of each method (time mean and one temporal std) with the
                          weir and the reference depths
   OUT_DIR/sections.png   u(y) and p(y) on each section, each method and its hydrostatic line
-  OUT_DIR/snapshot.png   the particles coloured by speed beside the VOF alpha.water field at the
-                         latest time both runs wrote (when both runs are given)
+  OUT_DIR/snapshot.png   the particles coloured by speed (snapshot.h5, the time compare picked)
+                         beside the VOF alpha.water field at that time (when both runs are given)
   OUT_DIR/report.md      the scene, the runs (resolution, size, wall time, windows), the
                          hydraulics, the metrics table and the pictures
 """
 import csv
-import glob
 import json
 import math
 import os
@@ -120,9 +119,12 @@ def foam_field(case, t, name):
 
 
 def plot_snapshot(out, scene, metrics):
-    runs = metrics["runs"]
+    """The particles compare picked (snapshot.h5) beside the VOF alpha.water at the same time."""
+    runs, snap = metrics["runs"], metrics.get("snapshot")
     if "mps" not in runs or "foam" not in runs:
         return None
+    if not snap or not snap.get("foam_time"):
+        return "no particle snapshot inside the averaging window at a time the VOF also wrote"
     import h5py
     case = os.path.join(runs["foam"]["dir"], "case")
     centres = None
@@ -131,35 +133,23 @@ def plot_snapshot(out, scene, metrics):
             centres = foam_field(case, t0, "C")
     if centres is None:
         return "no cell centres (%s/0/C: foam_run writes them with postProcess -func writeCellCentres)" % case
-    foam_times = {}
-    for d in glob.glob(os.path.join(case, "[0-9]*")):
-        try:
-            foam_times[float(os.path.basename(d))] = os.path.basename(d)
-        except ValueError:
-            pass
-    with h5py.File(os.path.join(runs["mps"]["dir"], "particles.h5"), "r") as f:
-        steps = sorted(((f[k].attrs["TimeValue"], k) for k in f.keys() if k.startswith("Step#")), key=lambda s: s[0])
-        common = [(t, k) for t, k in steps if any(abs(t - tf) < 0.02 for tf in foam_times) and t > 0]
-        if not common:
-            return "no time at which both runs wrote a field"
-        t, key = common[-1]
-        g = f[key]
-        x, y, u, v, kind = (g[n][()] for n in ("x", "y", "u", "v", "kind"))
-    tf = min(foam_times, key=lambda s: abs(s - t))
-    alpha = foam_field(case, foam_times[tf], "alpha.water")
+    with h5py.File(os.path.join(out, snap["file"]), "r") as f:
+        g = f["particles"]
+        x, y, speed, kind = (g[n][()] for n in ("x", "y", "speed", "kind"))
+    alpha = foam_field(case, snap["foam_time"], "alpha.water")
     ch = scene["channel"]
     fig, axes = plt.subplots(2, 1, figsize=(12, 6.5), sharex=True)
     fluid = [i for i in range(len(x)) if kind[i] in (0, 3, 4)]
     solid = [i for i in range(len(x)) if kind[i] in (1, 2)]
-    speed = [math.hypot(u[i], v[i]) for i in fluid]
-    sc = axes[0].scatter([x[i] for i in fluid], [y[i] for i in fluid], c=speed, s=1.2, cmap="viridis", vmin=0, vmax=max(speed) if speed else 1)
+    sp = [speed[i] for i in fluid]
+    sc = axes[0].scatter([x[i] for i in fluid], [y[i] for i in fluid], c=sp, s=1.2, cmap="viridis", vmin=0, vmax=max(sp) if sp else 1)
     axes[0].scatter([x[i] for i in solid], [y[i] for i in solid], c="0.5", s=0.8)
     fig.colorbar(sc, ax=axes[0], label="|u| (m/s)")
-    axes[0].set(ylabel="y (m)", title="particles (mps), t = %.2f s, coloured by speed" % t, ylim=(-0.02, ch["height"]))
+    axes[0].set(ylabel="y (m)", title="particles (mps), t = %.2f s, coloured by speed" % snap["t"], ylim=(-0.02, ch["height"]))
     tri = axes[1].tripcolor([c[0] for c in centres], [c[1] for c in centres], alpha, cmap="Blues", vmin=0, vmax=1, shading="gouraud")
     weir_outline(axes[1], ch)
     fig.colorbar(tri, ax=axes[1], label="alpha.water")
-    axes[1].set(xlabel="x (m)", ylabel="y (m)", title="VOF (interFoam), t = %s s, alpha.water" % foam_times[tf], ylim=(-0.02, ch["height"]),
+    axes[1].set(xlabel="x (m)", ylabel="y (m)", title="VOF (interFoam), t = %s s, alpha.water" % snap["foam_time"], ylim=(-0.02, ch["height"]),
                 xlim=(ch["x_in"], ch["x_out"]))
     fig.tight_layout()
     save(fig, os.path.join(out, "snapshot.png"))

@@ -43,6 +43,11 @@ set_tests_properties(validation_open PROPERTIES TIMEOUT 1200 LABELS "validation;
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:mps_cli> ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test_tmp/cli)
 set_tests_properties(cli PROPERTIES TIMEOUT 600 ENVIRONMENT OMP_NUM_THREADS=1)
 
+# The compare command line on a coarse particle run: errors, outputs, report.
+add_test(NAME compare_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compare_cli_test.sh $<TARGET_FILE:mps_cli> $<TARGET_FILE:compare_cli>
+         ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test_tmp/compare_cli)
+set_tests_properties(compare_cli PROPERTIES TIMEOUT 600 ENVIRONMENT OMP_NUM_THREADS=1)
+
 # The VOF side's water surface (foam_cases/collect.py) on a synthetic step in fluid fraction.
 add_test(NAME collect_surface COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_collect.py ${CMAKE_SOURCE_DIR})
 

@@ -2,6 +2,7 @@
 // on fixtures these tests write in the format both methods write (DESIGN.md contracts).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -12,8 +13,12 @@
 #include "compare/metrics.hpp"
 #include "compare/profile.hpp"
 #include "compare/run_results.hpp"
+#include "compare/snapshot.hpp"
 #include "compare/time_average.hpp"
 #include "compare/writers.hpp"
+#include "mps/io/h5.hpp"
+#include "mps/io/snapshot_writer.hpp"
+#include "mps/solver.hpp"
 #include "test_support.hpp"
 
 namespace compare {
@@ -232,6 +237,70 @@ TEST(CompareRuns, AgainstTheReferenceDepths) {
   EXPECT_EQ(j["runs"]["mps"]["window_s"][0], 5.0);
   EXPECT_TRUE(std::filesystem::exists(out + "/profiles.h5"));
   EXPECT_EQ(CsvTable::read(out + "/surface.csv").rows(), 181u);
+}
+
+// The particles' H5Part output, written by mps's own SnapshotWriter at three times 0.01 s apart
+// (still water stepped by the solver), and a VOF case with time directories 0, 0.5 and 1: compare reads the
+// snapshots back exactly and picks the latest time inside the window that both wrote.
+TEST(CompareSnapshot, ReadsTheParticleOutputAndPicksACommonTime) {
+  const mps::Scene scene = mps::read_scene_file(source_path("scenes/hydrostatic.json"));
+  mps::Solver solver(scene, mps::build_particles(scene));
+  const std::string mps_dir = scratch_dir("compare/snap_mps"), foam_dir = scratch_dir("compare/snap_foam");
+  mps::SnapshotWriter writer(mps_dir, scene);
+  std::vector<double> written_t;
+  std::vector<double> x_written, speed_written;
+  for (int k = 0; k < 3; ++k) {
+    const double until = 0.01 * k;  // snapshots 0.01 s apart: five times the VOF matching tolerance
+    while (solver.clock().t < until) ASSERT_FALSE(solver.step().has_value());
+    writer.write(solver);
+    written_t.push_back(solver.clock().t);
+  }
+  const auto& f = solver.fluid();
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    x_written.push_back(f.x[i]);
+    speed_written.push_back(std::hypot(f.u[i], f.v[i]));
+  }
+  const auto times = particle_snapshot_times(mps_dir);
+  ASSERT_EQ(times.size(), 3u);
+  for (int k = 0; k < 3; ++k) EXPECT_DOUBLE_EQ(times[k].t, written_t[k]);
+  const ParticleSnapshot last = read_particle_snapshot(mps_dir, 2);
+  ASSERT_GE(last.x.size(), f.size());
+  for (std::size_t i = 0; i < f.size(); ++i) {  // fluid first, as the writer orders them
+    EXPECT_DOUBLE_EQ(last.x[i], x_written[i]);
+    EXPECT_DOUBLE_EQ(last.speed[i], speed_written[i]);
+    EXPECT_EQ(last.kind[i], 0);
+  }
+  EXPECT_GT(*std::max_element(last.speed.begin(), last.speed.end()), 0.0);  // gravity has moved them
+  EXPECT_EQ(std::count(last.kind.begin(), last.kind.end(), 1) + std::count(last.kind.begin(), last.kind.end(), 2),
+            static_cast<long>(solver.wall().size()));
+
+  // the VOF wrote at times[0] and times[1] (within 1 ms, inside the tolerance of 2 ms) and later
+  // than the particles
+  std::filesystem::create_directories(foam_dir + "/case/constant");
+  for (const double t : {times[0].t, times[1].t + 0.001, 5.0}) std::filesystem::create_directories(foam_dir + "/case/" + fmt(t));
+  const Window all{0, 10, "scene"}, early{0, times[1].t, "scene"};
+  const double tolerance = 0.002;
+  auto both = pick_snapshot(mps_dir, all, foam_dir, tolerance);
+  ASSERT_TRUE(both.has_value());
+  EXPECT_EQ(both->particles.step, "Step#1");  // Step#2 has no VOF field beside it
+  EXPECT_EQ(both->foam_time, fmt(times[1].t + 0.001));
+  auto alone = pick_snapshot(mps_dir, early, "", tolerance);
+  ASSERT_TRUE(alone.has_value());
+  EXPECT_EQ(alone->particles.step, "Step#1");  // the latest inside the window
+  EXPECT_FALSE(pick_snapshot(mps_dir, Window{5, 6, "scene"}, foam_dir, tolerance).has_value());
+
+  // snapshot.h5 holds what was read
+  const std::string out = scratch_dir("compare/snap_out") + "/snapshot.h5";
+  write_snapshot(out, *both);
+  const auto h = mps::h5::open_file(out);
+  const auto g = mps::h5::open_group(h.get(), "particles");
+  EXPECT_EQ(mps::h5::read<double>(g.get(), "speed"), both->particles.speed);
+  EXPECT_EQ(mps::h5::read_attr_string(g.get(), "foam_time"), both->foam_time);
+
+  // a run without snapshots is a clear error
+  EXPECT_NE(error_of([&] { particle_snapshot_times(scratch_dir("compare/snap_none")); })
+                .find("particles.h5: (file): the run's H5Part index"),
+            std::string::npos);
 }
 
 }  // namespace
