@@ -146,7 +146,7 @@ Comparison compare_runs(const mps::Scene& scene, const std::vector<RunResults>& 
   for (std::size_t i = 0; i < c.methods.size(); ++i)
     for (std::size_t j = i + 1; j < c.methods.size(); ++j) {
       const auto &a = c.methods[i], &b = c.methods[j];
-      const std::string pair = a.info.method + " vs " + b.info.method;
+      const std::string pair = a.info.label + " vs " + b.info.label;
       add("surface", pair, "m", a.eta, b.eta);
       for (std::size_t k = 0; k < xs_sec.size(); ++k) {
         add("u at x = " + fmt(xs_sec[k]) + " m", pair, "m/s", a.sections[k].u, b.sections[k].u);
@@ -160,10 +160,10 @@ Comparison compare_runs(const mps::Scene& scene, const std::vector<RunResults>& 
         a.push_back(interpolate_linear(c.stations, m.eta, pt.x));
         b.push_back(pt.eta);
       }
-      add("surface", m.info.method + " vs reference", "m", a, b);
+      add("surface", m.info.label + " vs reference", "m", a, b);
     }
     for (std::size_t k = 0; k < xs_sec.size(); ++k)
-      add("p at x = " + fmt(xs_sec[k]) + " m", m.info.method + " vs hydrostatic", "Pa", m.sections[k].p, m.sections[k].p_hydrostatic);
+      add("p at x = " + fmt(xs_sec[k]) + " m", m.info.label + " vs hydrostatic", "Pa", m.sections[k].p, m.sections[k].p_hydrostatic);
   }
   return c;
 }

@@ -1,8 +1,10 @@
-// compare --scene SCENE [--mps DIR] [--foam DIR] [--reference FILE] --out DIR
+// compare --scene SCENE [--mps DIR] [--foam DIR] [--truth DIR] [--reference FILE] --out DIR
 //
 // Puts a particle run and a VOF run of one scene (either may be left out) on the scene's common
 // stations and sections, averaged over each run's steady window, and writes their agreement
 // with each other, with the reference data and with hydrostatic pressure (compare/writers.hpp).
+// --truth adds a run of either method (a campaign's finest, say) that the others are measured
+// against: pairs "mps vs truth", "foam vs truth".
 #include <cstdio>
 #include <exception>
 #include <map>
@@ -17,8 +19,9 @@
 namespace {
 
 const char* usage =
-    "usage: compare --scene SCENE [--mps DIR] [--foam DIR] [--reference FILE] --out DIR\n"
-    "  DIR: a run directory of `mps run` (--mps) or `scripts/foam_run` (--foam); at least one\n";
+    "usage: compare --scene SCENE [--mps DIR] [--foam DIR] [--truth DIR] [--reference FILE] --out DIR\n"
+    "  DIR: a run directory of `mps run` (--mps) or `scripts/foam_run` (--foam); at least one\n"
+    "  --truth DIR: a run of either method the others are measured against (pairs \"... vs truth\")\n";
 
 }  // namespace
 
@@ -32,8 +35,8 @@ int main(int argc, char** argv) {
         std::fputs(usage, stdout);
         return 0;
       }
-      if (k != "--scene" && k != "--mps" && k != "--foam" && k != "--reference" && k != "--out")
-        throw CompareError("(command line)", k, "one of --scene, --mps, --foam, --reference, --out");
+      if (k != "--scene" && k != "--mps" && k != "--foam" && k != "--truth" && k != "--reference" && k != "--out")
+        throw CompareError("(command line)", k, "one of --scene, --mps, --foam, --truth, --reference, --out");
       if (i + 1 >= argc) throw CompareError("(command line)", k, "a value after it");
       a[k] = argv[++i];
     }
@@ -50,6 +53,12 @@ int main(int argc, char** argv) {
         if (runs.back().info.method != want)
           throw CompareError(a[flag] + "/run.json", "method", "\"" + want + "\" (given with " + flag + "), got \"" + runs.back().info.method + "\"");
       }
+    if (a.count("--truth")) {
+      for (const char* flag : {"--mps", "--foam"})
+        if (a.count(flag) && a[flag] == a["--truth"]) throw CompareError("(command line)", "--truth", std::string("a run other than the one given with ") + flag);
+      runs.push_back(compare::read_run(a["--truth"], scene));
+      runs.back().info.label = "truth";
+    }
     std::optional<compare::Reference> ref;
     if (a.count("--reference")) ref = compare::read_reference(a["--reference"], scene);
     const compare::Comparison c = compare::compare_runs(scene, runs, ref);

@@ -28,6 +28,7 @@ RunInfo read_info(const std::string& dir, const mps::Scene& scene) {
   RunInfo r;
   r.dir = dir;
   r.method = need("method").get<std::string>();
+  r.label = r.method;
   r.scene = need("scene").get<std::string>();
   r.status = need("status").get<std::string>();
   r.reason = j.value("reason", std::string());

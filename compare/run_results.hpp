@@ -13,6 +13,7 @@ using mps::Real;
 
 struct RunInfo {
   std::string dir, method, scene, status, reason;
+  std::string label;         // its name in pairs and columns: the method, or "truth" (compare --truth)
   Real resolution = 0;       // DL or cell size, m
   long size = 0;             // particles or cells
   std::string size_kind;     // "particles" or "cells"

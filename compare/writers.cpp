@@ -30,19 +30,20 @@ oj metrics_json(const mps::Scene& scene, const Comparison& c, const std::optiona
   j["runs"] = oj::object();
   for (const auto& m : c.methods) {
     const auto& r = m.info;
-    j["runs"][r.method] = {{"dir", r.dir},
-                           {"status", r.status},
-                           {"resolution", r.resolution},
-                           {r.size_kind, r.size},
-                           {r.method == "foam" ? "ranks" : "threads", r.workers},
-                           {"wall_seconds", r.wall_seconds},
-                           {"time_reached", r.time_reached},
-                           {"steady_at", r.steady_at ? oj(*r.steady_at) : oj(nullptr)},
-                           {"window_s", {m.window.t0, m.window.t1}},
-                           {"window_from", m.window.source},
-                           {"upstream_depth", number(m.upstream_depth)},
-                           {"upstream_depth_std", number(m.upstream_depth_std)},
-                           {"downstream_depth", number(m.downstream_depth)}};
+    j["runs"][r.label] = {{"method", r.method},
+                          {"dir", r.dir},
+                          {"status", r.status},
+                          {"resolution", r.resolution},
+                          {r.size_kind, r.size},
+                          {r.method == "foam" ? "ranks" : "threads", r.workers},
+                          {"wall_seconds", r.wall_seconds},
+                          {"time_reached", r.time_reached},
+                          {"steady_at", r.steady_at ? oj(*r.steady_at) : oj(nullptr)},
+                          {"window_s", {m.window.t0, m.window.t1}},
+                          {"window_from", m.window.source},
+                          {"upstream_depth", number(m.upstream_depth)},
+                          {"upstream_depth_std", number(m.upstream_depth_std)},
+                          {"downstream_depth", number(m.downstream_depth)}};
   }
   if (c.reference) {
     oj pts = oj::array();
@@ -60,7 +61,7 @@ oj metrics_json(const mps::Scene& scene, const Comparison& c, const std::optiona
   for (const auto& e : c.metrics) {
     oj windows = oj::object();
     for (const auto& m : c.methods)
-      if (e.pair.find(m.info.method) != std::string::npos) windows[m.info.method] = {m.window.t0, m.window.t1};
+      if (e.pair.find(m.info.label) != std::string::npos) windows[m.info.label] = {m.window.t0, m.window.t1};
     j["metrics"].push_back({{"quantity", e.quantity},
                             {"pair", e.pair},
                             {"rmse", number(e.m.rmse)},
@@ -82,7 +83,7 @@ void write_outputs(const std::string& dir, const mps::Scene& scene, const Compar
 
   std::ostringstream s;
   s << "x,bed";
-  for (const auto& m : c.methods) s << ",eta_" << m.info.method << ",eta_" << m.info.method << "_std";
+  for (const auto& m : c.methods) s << ",eta_" << m.info.label << ",eta_" << m.info.label << "_std";
   s << "\n";
   for (std::size_t i = 0; i < c.stations.size(); ++i) {
     s << cell(c.stations[i]) << "," << cell(c.station_bed[i]);
@@ -94,7 +95,7 @@ void write_outputs(const std::string& dir, const mps::Scene& scene, const Compar
   std::ostringstream t;
   t << "x,y";
   for (const auto& m : c.methods) {
-    const std::string& n = m.info.method;
+    const std::string& n = m.info.label;
     t << ",u_" << n << ",u_" << n << "_std,p_" << n << ",p_" << n << "_std,p_hydrostatic_" << n;
   }
   t << "\n";
@@ -119,8 +120,8 @@ void write_outputs(const std::string& dir, const mps::Scene& scene, const Compar
     h::write(sg.get(), "x", c.stations);
     h::write(sg.get(), "bed", c.station_bed);
     for (const auto& m : c.methods) {
-      h::write(sg.get(), "eta_" + m.info.method, m.eta);
-      h::write(sg.get(), "eta_" + m.info.method + "_std", m.eta_std);
+      h::write(sg.get(), "eta_" + m.info.label, m.eta);
+      h::write(sg.get(), "eta_" + m.info.label + "_std", m.eta_std);
     }
     auto secs = h::create_group(f.get(), "sections");
     for (std::size_t k = 0; k < c.heights.size(); ++k) {
@@ -131,7 +132,7 @@ void write_outputs(const std::string& dir, const mps::Scene& scene, const Compar
       h::write(g.get(), "y", c.heights[k]);
       for (const auto& m : c.methods) {
         const auto& sp = m.sections[k];
-        const std::string& n = m.info.method;
+        const std::string& n = m.info.label;
         h::write(g.get(), "u_" + n, sp.u);
         h::write(g.get(), "u_" + n + "_std", sp.u_std);
         h::write(g.get(), "p_" + n, sp.p);

@@ -48,6 +48,14 @@ add_test(NAME compare_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compare_cli_t
          ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test_tmp/compare_cli)
 set_tests_properties(compare_cli PROPERTIES TIMEOUT 600 ENVIRONMENT OMP_NUM_THREADS=1)
 
+# scripts/campaign: plan, resume, divergence reported, report, bad campaign files.
+add_test(NAME campaign COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/campaign_test.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test_tmp/campaign)
+set_tests_properties(campaign PROPERTIES TIMEOUT 300 ENVIRONMENT OMP_NUM_THREADS=1)
+
+# The coarse weir campaign: both methods, two resolutions each, compared with the truth run.
+add_test(NAME campaign_weir COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/campaign_weir_test.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test_tmp/campaign_weir)
+set_tests_properties(campaign_weir PROPERTIES TIMEOUT 1200 LABELS foam PROCESSORS 2 ENVIRONMENT OMP_NUM_THREADS=1)
+
 # The VOF side's water surface (foam_cases/collect.py) on a synthetic step in fluid fraction.
 add_test(NAME collect_surface COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_collect.py ${CMAKE_SOURCE_DIR})
 

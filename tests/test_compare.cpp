@@ -239,6 +239,32 @@ TEST(CompareRuns, AgainstTheReferenceDepths) {
   EXPECT_EQ(CsvTable::read(out + "/surface.csv").rows(), 181u);
 }
 
+// Two runs of one method, the second named the truth (compare --truth: a campaign's finest run):
+// the pair is "foam vs truth" and its metrics are the known offset.
+TEST(CompareRuns, AgainstATruthRunOfTheSameMethod) {
+  const mps::Scene& scene = weir_scene();
+  Fixture coarse, fine;
+  coarse.method = fine.method = "foam";
+  coarse.eta = [](double, double) { return 0.173; };
+  fine.eta = [](double, double) { return 0.170; };
+  std::vector<RunResults> runs{read_run(coarse.write("coarse"), scene), read_run(fine.write("fine"), scene)};
+  runs[1].info.label = "truth";
+  const Comparison c = compare_runs(scene, runs, std::nullopt);
+  int found = 0;
+  for (const auto& m : c.metrics)
+    if (m.quantity == "surface" && m.pair == "foam vs truth") {
+      ++found;
+      EXPECT_NEAR(m.m.rmse, 0.003, 1e-9);
+    }
+  EXPECT_EQ(found, 1);
+  const std::string out = scratch_dir("compare/truth_out");
+  write_outputs(out, scene, c);
+  const auto j = mps::test::read_json(out + "/metrics.json");
+  EXPECT_EQ(j["runs"]["truth"]["method"], "foam");
+  EXPECT_TRUE(j["runs"].contains("foam"));
+  EXPECT_EQ(CsvTable::read(out + "/surface.csv").column("eta_truth").size(), 181u);
+}
+
 // The particles' H5Part output, written by mps's own SnapshotWriter at three times 0.01 s apart
 // (still water stepped by the solver), and a VOF case with time directories 0, 0.5 and 1: compare reads the
 // snapshots back exactly and picks the latest time inside the window that both wrote.

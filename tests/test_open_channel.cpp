@@ -126,14 +126,18 @@ TEST(TailwaterChannel, PassesTheDischargeAndConservesParticles) {
   for (std::size_t k = 0; k < active.size(); ++k) EXPECT_EQ(active[k] + stored[k], active[0] + stored[0]) << "row " << k;
 }
 
-// The coarse setting of the weir (DL = 9.5 mm: P = L = 8 DL) runs its first seconds without divergence, the
-// particle count conserved, with the water over the crest and the samples written.
-TEST(WeirCoarse, RunsConservingParticles) {
+// The coarse setting of each weir scene (DL = 9.5 mm: P = L = 8 DL) runs its first seconds without
+// divergence, the particle count conserved, with the water over the crest and the samples written.
+// (At 4.75 mm the submerged start diverged at 0.42 s before the crest was filled at t = 0.)
+class WeirCoarse : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(WeirCoarse, RunsConservingParticles) {
+  const std::string name = GetParam();
   SceneOverrides ov;
   ov.resolution = 0.0095;
-  ov.end_time = 2.0;
-  const Scene s = read_scene_file(test::source_path("scenes/weir_free.json"), ov);
-  const std::string dir = test::scratch_dir("weir_coarse");
+  ov.end_time = name == "weir_free" ? 2.0 : 1.0;
+  const Scene s = read_scene_file(test::source_path("scenes/" + name + ".json"), ov);
+  const std::string dir = test::scratch_dir("weir_coarse_" + name);
   ASSERT_EQ(run(s, {dir, 0, false, false}), run_completed);
   const auto t = test::read_csv(dir + "/probes.csv");
   const auto active = t.column("active"), stored = t.column("stored");
@@ -146,6 +150,9 @@ TEST(WeirCoarse, RunsConservingParticles) {
   EXPECT_GT(eta_crest, 0.076 + 0.01) << "water over the crest at the end";
   EXPECT_GT(test::read_csv(dir + "/sections.csv").rows.size(), 100u);
 }
+
+INSTANTIATE_TEST_SUITE_P(Scenes, WeirCoarse, ::testing::Values("weir_free", "weir_modular", "weir_submerged"),
+                         [](const auto& info) { return std::string(info.param); });
 
 }  // namespace
 }  // namespace mps
