@@ -60,6 +60,9 @@ class Solver {
   const StoragePool& pool() const { return pool_; }
   StoragePool& pool_state() { return pool_; }
   int total_particles() const { return total_particles_; }  // active fluid + buffers + stored
+  /// A restart's total: the checkpoint's active + stored, which the run conserves from then on
+  /// (no more than this solver was built for: its buffers are reserved for that many).
+  void restore_total_particles(int n) { total_particles_ = n; }
   const Inflow* inflow() const { return inflow_ ? &*inflow_ : nullptr; }
   const Outflow* outflow() const { return outflow_ ? &*outflow_ : nullptr; }
   Inflow* inflow_state() { return inflow_ ? &*inflow_ : nullptr; }

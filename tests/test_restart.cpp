@@ -6,7 +6,10 @@
 #include <fstream>
 #include <sstream>
 
+#include "mps/io/checkpoint.hpp"
 #include "mps/io/h5.hpp"
+#include "mps/geometry.hpp"
+#include "mps/solver.hpp"
 #include "mps/run.hpp"
 #include "test_support.hpp"
 
@@ -78,6 +81,41 @@ TEST(Restart, RefusesACheckpointOfAnotherScene) {
   ASSERT_EQ(run(read_scene_file(scene_file, ov), {dir, 1, false, false}), run_completed);
   ov.resolution = 0.0035;  // another particle set
   EXPECT_THROW(run(read_scene_file(scene_file, ov), {dir, 1, true, false}), std::runtime_error);
+}
+
+// An open-boundary run continued by code that builds a different start (here: a larger pool)
+// conserves the checkpoint's count, active + stored, and steps on exactly as the stopped run
+// would have (a weir run restarted after the crest fill was added failed "particle count not
+// conserved" on its first step before this).
+TEST(Restart, AnOpenRunKeepsTheCheckpointsParticleCount) {
+  SceneOverrides ov;
+  ov.end_time = 1;
+  const Scene scene = read_scene_file(test::source_path("tests/scenes/plain_channel.json"), ov);
+  Scene bigger = scene;
+  bigger.mps.storage_particles += 137;
+  Solver a(scene, build_particles(scene));
+  for (int k = 0; k < 50; ++k) ASSERT_FALSE(a.step().has_value());
+  const std::string path = test::scratch_dir("restart_open") + "/checkpoint.h5";
+  write_checkpoint(path, a, RunProgress{}, "h");
+  Solver b(bigger, build_particles(bigger));
+  ASSERT_EQ(b.total_particles(), a.total_particles() + 137);
+  read_checkpoint(path, b, "h");
+  EXPECT_EQ(b.total_particles(), a.total_particles());
+  for (int k = 0; k < 50; ++k) {
+    ASSERT_FALSE(a.step().has_value());
+    const auto e = b.step();
+    ASSERT_FALSE(e.has_value()) << "step " << k << ": " << e->reason;
+  }
+  ASSERT_EQ(a.fluid().size(), b.fluid().size());
+  for (std::size_t i = 0; i < a.fluid().size(); ++i) {
+    ASSERT_EQ(a.fluid().x[i], b.fluid().x[i]) << i;
+    ASSERT_EQ(a.fluid().v[i], b.fluid().v[i]) << i;
+  }
+  // a checkpoint holding more than the scene builds is refused
+  Scene smaller = scene;
+  smaller.mps.storage_particles -= 137;
+  Solver c(smaller, build_particles(smaller));
+  EXPECT_THROW(read_checkpoint(path, c, "h"), std::runtime_error);
 }
 
 }  // namespace

@@ -93,7 +93,14 @@ RunProgress read_checkpoint(const std::string& path, Solver& solver, const std::
   if (solver.open()) {
     h5::Handle og = h5::open_group(r, "open_boundaries");
     solver.pool_state().ids() = h5::read<std::int32_t>(og.get(), "stored_ids");
-    solver.pool_state().ids().reserve(solver.total_particles());
+    // The run conserves the checkpoint's count. The scene builds the same count unless the code
+    // that builds the water at t = 0 changed since (a continued run does not start over).
+    const int held = static_cast<int>(x.size() + solver.pool_state().ids().size());
+    if (held > solver.total_particles())
+      throw std::runtime_error("error: " + path + ": open_boundaries/stored_ids: at most " + std::to_string(solver.total_particles()) +
+                               " active + stored particles, as the scene builds, got " + std::to_string(held));
+    solver.restore_total_particles(held);
+    solver.pool_state().ids().reserve(held);
     const auto in = h5::read<Real>(og.get(), "inflow");
     const auto out = h5::read<Real>(og.get(), "outflow");
     solver.inflow_state()->set_state({in[0], in[1], static_cast<long>(in[2])});
