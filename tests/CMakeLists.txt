@@ -17,6 +17,7 @@ add_executable(unit_tests
   test_hydraulics.cpp
   test_compare.cpp
   test_mls.cpp
+  test_pressure_poisson.cpp
 )
 target_link_libraries(unit_tests PRIVATE mps compare_lib GTest::gtest GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE WEIRLAB_TEST_TMP="${CMAKE_BINARY_DIR}/test_tmp")
@@ -54,7 +55,7 @@ set_tests_properties(campaign PROPERTIES TIMEOUT 300 ENVIRONMENT OMP_NUM_THREADS
 
 # The coarse weir campaign: both methods, two resolutions each, compared with the truth run.
 add_test(NAME campaign_weir COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/campaign_weir_test.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test_tmp/campaign_weir)
-set_tests_properties(campaign_weir PROPERTIES TIMEOUT 1200 LABELS foam PROCESSORS 2 ENVIRONMENT OMP_NUM_THREADS=1)
+set_tests_properties(campaign_weir PROPERTIES TIMEOUT 1200 LABELS foam ENVIRONMENT OMP_NUM_THREADS=1)
 
 # The VOF side's water surface (foam_cases/collect.py) on a synthetic step in fluid fraction.
 add_test(NAME collect_surface COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_collect.py ${CMAKE_SOURCE_DIR})

@@ -1,0 +1,118 @@
+#pragma once
+// The pressure Poisson equation of semi-implicit MPS (Koshizuka & Oka 1996, eq. 23), with the
+// MPS Laplacian (eq. 7, laplacian.hpp):
+//
+//   2d/(lambda n0) sum_{j != i} w_ij (p_j - p_i) = s_i,     s_i = -(rho0 / dt^2) (n*_i - n0) / n0
+//
+// an unknown p_i on every node that is not Dirichlet; p_j given on the rest (p = 0 on the free
+// surface). With a_ij = 2d/(lambda n0) w_ij = a_ji the rows read
+//
+//   (sum_j a_ij) p_i - sum_{j unknown} a_ij p_j = -s_i + sum_{j Dirichlet} a_ij p_j,
+//
+// a weighted graph Laplacian plus the Dirichlet neighbours' weights on the diagonal: symmetric,
+// positive definite wherever each connected set of unknowns touches a Dirichlet node. It is kept
+// in CSR arrays whose capacity survives from one solve to the next (no allocation once they have
+// grown to the problem's size) and solved by Eigen's conjugate gradient with the Jacobi
+// (diagonal) preconditioner, to the relative residual |b - M p| / |b| <= tolerance.
+#include <Eigen/IterativeLinearSolvers>
+#include <Eigen/SparseCore>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "mps/types.hpp"
+
+namespace mps {
+
+class PressurePoisson {
+ public:
+  struct Result {
+    int unknowns = 0;
+    int iterations = 0;
+    Real residual = 0;  // relative, |b - M p| / |b| (0 for a zero right-hand side)
+    bool converged = false;
+  };
+
+  /// Solves for p on the nodes 0..n-1 at (x, y): dirichlet[i] != 0 keeps p[i] as given; the
+  /// others get the solution. `for_neighbours(i, f)` calls f(j) for each j != i within re.
+  /// `laplacian_scale` is 2d/(lambda n0).
+  template <class W, class Neighbours>
+  Result solve(const W& w, Real laplacian_scale, int n, const Real* x, const Real* y, const std::uint8_t* dirichlet,
+               const Real* source, Real* p, Neighbours&& for_neighbours, Real tolerance, int max_iterations) {
+    unknown_.assign(n, -1);
+    int m = 0;
+    for (int i = 0; i < n; ++i)
+      if (!dirichlet[i]) unknown_[i] = m++;
+    outer_.assign(m + 1, 0);
+    inner_.clear();
+    values_.clear();
+    b_.assign(m, 0);
+    p_.resize(m);
+    for (int i = 0; i < n; ++i) {
+      const int r = unknown_[i];
+      if (r < 0) continue;
+      const std::size_t diagonal = inner_.size();
+      inner_.push_back(r);
+      values_.push_back(0);
+      Real sum = 0, rhs = -source[i];
+      for_neighbours(i, [&](int j) {
+        const Real dx = x[j] - x[i], dy = y[j] - y[i];
+        const Real a = laplacian_scale * w.of_r2(dx * dx + dy * dy);
+        if (a == 0) return;
+        sum += a;
+        if (unknown_[j] >= 0) {
+          inner_.push_back(unknown_[j]);
+          values_.push_back(-a);
+        } else {
+          rhs += a * p[j];
+        }
+      });
+      values_[diagonal] = sum;
+      b_[r] = rhs;
+      p_[r] = p[i];  // the first guess: the node's last pressure
+      outer_[r + 1] = static_cast<int>(inner_.size());
+    }
+    Result res;
+    res.unknowns = m;
+    if (m == 0) {
+      res.converged = true;
+      return res;
+    }
+    sort_rows_(m);
+    const Eigen::Map<const Matrix> M(m, m, static_cast<Eigen::Index>(inner_.size()), outer_.data(), inner_.data(), values_.data());
+    const Eigen::Map<const Eigen::VectorXd> b(b_.data(), m);
+    Eigen::Map<Eigen::VectorXd> sol(p_.data(), m);
+    cg_.setTolerance(tolerance);
+    cg_.setMaxIterations(max_iterations);
+    cg_.compute(M);
+    sol = cg_.solveWithGuess(b, sol);  // starts from the last pressures
+    res.iterations = static_cast<int>(cg_.iterations());
+    const Real bn = b.norm();
+    res.residual = bn > 0 ? (b - M * sol).norm() / bn : Real(0);
+    res.converged = cg_.info() == Eigen::Success && res.residual <= tolerance * 1.0000001;
+    for (int i = 0; i < n; ++i)
+      if (unknown_[i] >= 0) p[i] = p_[unknown_[i]];
+    return res;
+  }
+
+ private:
+  using Matrix = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
+
+  // CSR columns in increasing order within each row, as Eigen's compressed format asks.
+  void sort_rows_(int m) {
+    for (int r = 0; r < m; ++r) {
+      const int a = outer_[r], e = outer_[r + 1];
+      for (int k = a + 1; k < e; ++k)  // insertion sort: rows hold a few tens of entries
+        for (int q = k; q > a && inner_[q - 1] > inner_[q]; --q) {
+          std::swap(inner_[q - 1], inner_[q]);
+          std::swap(values_[q - 1], values_[q]);
+        }
+    }
+  }
+
+  std::vector<int> unknown_, outer_, inner_;
+  std::vector<double> values_, b_, p_;
+  Eigen::ConjugateGradient<Matrix, Eigen::Lower | Eigen::Upper, Eigen::DiagonalPreconditioner<double>> cg_;
+};
+
+}  // namespace mps
