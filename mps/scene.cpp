@@ -383,6 +383,7 @@ Scene parse_scene(const json& j, const std::string& file) {
       s.mps.viscous_number = t->number("viscous_number", Range{0, 0.5, true, false}, "", s.mps.viscous_number);
       s.mps.force_number = t->number("force_number", Range{0, 1, true, false}, "", s.mps.force_number);
       s.mps.min_dt = t->number("min_dt", positive, "s", s.mps.min_dt);
+      if (t->has("fixed_dt")) s.mps.fixed_dt = t->number("fixed_dt", positive, "s (the time step every step takes)");
       t->finish();
     }
     if (auto h = m.optional_object("health")) {

@@ -154,6 +154,8 @@ struct Scene {
     Real viscous_number = 0.125;  // dt <= viscous_number DL^2 / nu
     Real force_number = 0.25;     // dt <= force_number sqrt(DL / |a|_max)
     Real min_dt = 1e-9;           // s; a smaller dt is a collapse
+    std::optional<Real> fixed_dt; // s; every step takes it (stability campaigns): a step whose
+                                  // limits above fall below it stops the run as diverged
     Real max_density_ratio = 1.3; // n / n0 above this is a blow-up
     Real checkpoint_interval = 300;  // wall-clock seconds between checkpoints
     int storage_particles = 10000;   // the pool that outflow fills and inflow draws from

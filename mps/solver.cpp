@@ -310,8 +310,13 @@ void Solver::open_boundaries_(Real dt) {
   if (auto e = outflow_->step(fluid_, pool_, dt, ramp_at_(clock_.t))) boundary_failure_ = e;
 }
 
-// 6. dt = min( cfl DL/(c0 + u_max), viscous DL^2/nu, force sqrt(DL/|a|_max) ).
+// 6. dt = min( cfl DL/(c0 + u_max), viscous DL^2/nu, force sqrt(DL/|a|_max) ), or the scene's
+// fixed dt (checked against that limit in step()).
 Real Solver::next_dt_() const {
+  return scene_.mps.fixed_dt ? *scene_.mps.fixed_dt : stable_dt_();
+}
+
+Real Solver::stable_dt_() const {
   const auto& m = scene_.mps;
   const Real DL = m.DL;
   Real dt = m.cfl * DL / (m.sound_speed + max_speed());
@@ -356,6 +361,12 @@ std::optional<HealthFailure> Solver::step() {
     return HealthFailure{buf};
   }
   if (auto failure = check_fluid(scene_, fluid_, lattice_.n0)) return failure;
+  if (scene_.mps.fixed_dt && *scene_.mps.fixed_dt > stable_dt_()) {
+    std::snprintf(buf, sizeof buf,
+                  "mps.time_step.fixed_dt = %.3g s exceeds the stability limit %.3g s (min of cfl DL/(c0 + u_max), viscous, force limits)",
+                  *scene_.mps.fixed_dt, stable_dt_());
+    return HealthFailure{buf};
+  }
   if (!(clock_.dt >= scene_.mps.min_dt)) {
     std::snprintf(buf, sizeof buf, "time step collapsed to %.3g s (< mps.time_step.min_dt = %.3g s)", clock_.dt, scene_.mps.min_dt);
     return HealthFailure{buf};

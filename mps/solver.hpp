@@ -80,6 +80,7 @@ class Solver {
   void open_boundaries_(Real dt);
   template <class W> void step_(const W& w);
   Real next_dt_() const;
+  Real stable_dt_() const;  // the adaptive limit of step 6
   Real ramp_at_(Real t) const;  // the start-up ramp's fraction, 0..1 (scene.gravity_ramp_time)
   Vec2 gravity_at_(Real t) const;
 

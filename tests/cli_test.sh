@@ -41,6 +41,23 @@ check "divergence names step and time" grep -qE "^error: .*diverged at step [0-9
 check "run.json says diverged" grep -q '"status": "diverged"' "$work/soft/run.json"
 check "last good snapshot kept" test -s "$work/soft/particles/step_000000.h5"
 
+# a time step forced above the stability limit is detected at once, not run into garbage; one
+# within the limit runs (the adaptive dt at this spacing starts near 3.8e-5 s)
+for fixed in 4e-4 1.5e-5; do
+  /usr/bin/python3 -c '
+import json, sys
+s = json.load(open(sys.argv[1])); s["mps"].setdefault("time_step", {})["fixed_dt"] = float(sys.argv[3])
+json.dump(s, open(sys.argv[2], "w"))' "$src/scenes/dam_break.json" "$work/fixed_$fixed.json" "$fixed"
+  "$mps" run "$work/fixed_$fixed.json" --out "$work/fixed_$fixed" --resolution 0.00381 --end-time 0.01 > "$work/fixed_$fixed.log" 2>&1
+  echo $? > "$work/fixed_$fixed.rc"
+done
+check "forced dt above the limit: exits 2" test "$(cat "$work/fixed_4e-4.rc")" -eq 2
+check "forced dt above the limit: named, at step 1" grep -qE "diverged at step 1, t = 0.0004 s: mps.time_step.fixed_dt = 0.0004 s exceeds the stability limit" "$work/fixed_4e-4.log"
+check "forced dt within the limit: completes" test "$(cat "$work/fixed_1.5e-5.rc")" -eq 0
+check "forced dt within the limit: every step took it" /usr/bin/python3 -c '
+import json, sys
+r = json.load(open(sys.argv[1])); sys.exit(0 if abs(r["steps"] * 1.5e-5 - r["time_reached"]) < 2e-5 else 1)' "$work/fixed_1.5e-5/run.json"
+
 # SIGTERM: the run stops at a step boundary with a checkpoint (exit 3), and continues from it
 "$mps" run "$src/scenes/dam_break.json" --out "$work/term" --end-time 5 > "$work/term.log" 2>&1 &
 pid=$!

@@ -41,6 +41,8 @@ const BadScene cases[] = {
     {"negative viscosity", [](json& j) { j["fluid"]["kinematic_viscosity"] = -1e-6; }, "fluid.kinematic_viscosity", "a number >= 0"},
     {"beta out of range", [](json& j) { j["mps"]["free_surface_beta"] = 1.5; }, "mps.free_surface_beta", "a number in [0.5, 1), got 1.5"},
     {"zero resolution", [](json& j) { j["mps"]["resolution"] = 0; }, "mps.resolution", "a number > 0"},
+    {"negative fixed time step", [](json& j) { j["mps"]["time_step"] = {{"fixed_dt", -1e-5}}; }, "mps.time_step.fixed_dt",
+     "a number > 0 s (the time step every step takes), got -1e-05"},
     {"unknown weight function", [](json& j) { j["mps"]["weight_function"] = "wendland"; }, "mps.weight_function",
      "one of \"cubic_spiky\", \"koshizuka_oka_1996\", got \"wendland\""},
     {"gravity not a pair", [](json& j) { j["gravity"] = {0, -9.81, 0}; }, "gravity", "[x, y], two numbers"},
