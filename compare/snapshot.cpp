@@ -9,6 +9,7 @@
 #include "compare/errors.hpp"
 #include "mps/io/atomic_file.hpp"
 #include "mps/io/h5.hpp"
+#include "mps/io/snapshot_writer.hpp"
 
 namespace compare {
 
@@ -23,7 +24,7 @@ std::vector<SnapshotTime> particle_snapshot_times(const std::string& mps_dir) {
     const h5::Handle f = h5::open_file(path);
     const auto n = h5::read_attr_int(f.get(), "NumSteps");
     for (int k = 0; k < n; ++k) {
-      const h5::Handle g = h5::open_group(f.get(), "Step#" + std::to_string(k));  // external link to particles/
+      const h5::Handle g = h5::open_group(f.get(), mps::step_group(k));  // external link to particles/
       out.push_back({k, h5::read_attr_double(g.get(), "TimeValue")});
     }
   } catch (const CompareError&) {
@@ -50,7 +51,7 @@ std::vector<std::pair<Real, std::string>> foam_field_times(const std::string& fo
 }
 
 ParticleSnapshot read_particle_snapshot(const std::string& mps_dir, int index) {
-  const std::string path = mps_dir + "/particles.h5", step = "Step#" + std::to_string(index);
+  const std::string path = mps_dir + "/particles.h5", step = mps::step_group(index);
   ParticleSnapshot s;
   s.step = step;
   try {
@@ -94,7 +95,7 @@ void write_snapshot(const std::string& path, const Snapshot& s) {
     h5::write_attr(g.get(), "t", s.particles.t);
     h5::write_attr(g.get(), "step", s.particles.step);
     h5::write_attr(g.get(), "foam_time", s.foam_time);
-    h5::write_attr(g.get(), "kind_legend", std::string("0 fluid, 1 wall, 2 ghost, 3 inflow buffer, 4 outflow buffer"));
+    h5::write_attr(g.get(), "kind_legend", std::string(mps::kind_legend));
     h5::write(g.get(), "x", s.particles.x);
     h5::write(g.get(), "y", s.particles.y);
     h5::write(g.get(), "speed", s.particles.speed);

@@ -13,7 +13,6 @@ Reads OUT_DIR/metrics.json, surface.csv and sections.csv (written by compare) an
 """
 import csv
 import json
-import math
 import os
 import re
 import subprocess

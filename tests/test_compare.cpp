@@ -282,7 +282,7 @@ TEST(CompareSnapshot, ReadsTheParticleOutputAndPicksACommonTime) {
     written_t.push_back(solver.clock().t);
   }
   const auto& f = solver.fluid();
-  for (std::size_t i = 0; i < f.size(); ++i) {
+  for (int i = 0; i < f.size(); ++i) {
     x_written.push_back(f.x[i]);
     speed_written.push_back(std::hypot(f.u[i], f.v[i]));
   }
@@ -291,7 +291,7 @@ TEST(CompareSnapshot, ReadsTheParticleOutputAndPicksACommonTime) {
   for (int k = 0; k < 3; ++k) EXPECT_DOUBLE_EQ(times[k].t, written_t[k]);
   const ParticleSnapshot last = read_particle_snapshot(mps_dir, 2);
   ASSERT_GE(last.x.size(), f.size());
-  for (std::size_t i = 0; i < f.size(); ++i) {  // fluid first, as the writer orders them
+  for (int i = 0; i < f.size(); ++i) {  // fluid first, as the writer orders them
     EXPECT_DOUBLE_EQ(last.x[i], x_written[i]);
     EXPECT_DOUBLE_EQ(last.speed[i], speed_written[i]);
     EXPECT_EQ(last.kind[i], 0);

@@ -107,7 +107,7 @@ TEST(Restart, AnOpenRunKeepsTheCheckpointsParticleCount) {
     ASSERT_FALSE(e.has_value()) << "step " << k << ": " << e->reason;
   }
   ASSERT_EQ(a.fluid().size(), b.fluid().size());
-  for (std::size_t i = 0; i < a.fluid().size(); ++i) {
+  for (int i = 0; i < a.fluid().size(); ++i) {
     ASSERT_EQ(a.fluid().x[i], b.fluid().x[i]) << i;
     ASSERT_EQ(a.fluid().v[i], b.fluid().v[i]) << i;
   }

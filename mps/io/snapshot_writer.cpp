@@ -15,7 +15,6 @@ std::string step_file(int index) {
   std::snprintf(buf, sizeof buf, "particles/step_%06d.h5", index);
   return buf;
 }
-std::string step_group(int index) { return "Step#" + std::to_string(index); }
 
 }  // namespace
 
@@ -75,7 +74,7 @@ void SnapshotWriter::write_index_() const {
   const std::string path = dir_ + "/particles.h5", tmp = temp_path(path);
   {
     h5::Handle file = h5::create_file(tmp);
-    h5::write_attr(file.get(), "kind_legend", std::string("0 fluid, 1 wall, 2 ghost, 3 inflow buffer, 4 outflow buffer"));
+    h5::write_attr(file.get(), "kind_legend", std::string(kind_legend));
     h5::write_attr(file.get(), "scene", scene_.name);
     h5::write_attr(file.get(), "DL", scene_.mps.DL);
     h5::write_attr(file.get(), "NumSteps", static_cast<std::int64_t>(records_.size()));

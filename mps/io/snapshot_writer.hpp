@@ -11,6 +11,10 @@
 
 namespace mps {
 
+/// The H5Part group of snapshot `index`, and the legend of its `kind` dataset (readers use both).
+inline std::string step_group(int index) { return "Step#" + std::to_string(index); }
+inline constexpr const char* kind_legend = "0 fluid, 1 wall, 2 ghost, 3 inflow buffer, 4 outflow buffer";
+
 struct SnapshotRecord {
   int index = 0;
   Real time = 0;
