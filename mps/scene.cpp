@@ -354,7 +354,18 @@ Scene parse_scene(const json& j, const std::string& file) {
     s.mps.weight = w == "cubic_spiky" ? WeightKind::cubic_spiky : WeightKind::koshizuka_oka_1996;
     s.mps.re_over_DL = m.number("re_over_DL", Range{1.5, 8}, "", 3.5);
     s.mps.beta = m.number("free_surface_beta", Range{0.5, 1, false, true}, "", 0.97);
-    {
+    // The pressure scheme: weakly compressible (the Tait equation of state, the default) or
+    // semi-implicit (a pressure Poisson equation); each asks for its own block and refuses the other's.
+    std::optional<Reader> pr = m.optional_object("pressure");
+    const std::string scheme = pr ? pr->choice("scheme", {"weakly_compressible", "semi_implicit"}, "weakly_compressible")
+                                  : std::string("weakly_compressible");
+    s.mps.scheme = scheme == "semi_implicit" ? PressureScheme::semi_implicit : PressureScheme::weakly_compressible;
+    if (s.mps.scheme == PressureScheme::weakly_compressible) {
+      if (pr) {
+        for (const char* k : {"source", "relaxation", "tolerance", "max_iterations", "clip_negative"})
+          if (pr->has(k)) pr->fail(pr->full(k), "no key: it belongs to mps.pressure.scheme = \"semi_implicit\" (the weakly compressible scheme has no Poisson equation)");
+        pr->finish();
+      }
       Reader e = m.object("equation_of_state");
       (void)e.choice("type", {"tait"});
       s.mps.gamma = e.number("gamma", Range{1, 10}, "", 7.0);
@@ -362,6 +373,20 @@ Scene parse_scene(const json& j, const std::string& file) {
       s.mps.allow_low_sound_speed = e.boolean("allow_low_sound_speed", false);
       s.mps.clip_negative_pressure = e.boolean("clip_negative", true);
       e.finish();
+    } else {
+      if (m.has("equation_of_state"))
+        m.fail(m.full("equation_of_state"), "no equation of state with mps.pressure.scheme = \"semi_implicit\" (its pressure comes from the Poisson equation; remove the block)");
+      const std::string src = pr->choice("source", {"mixed", "number_density"}, "mixed");
+      s.mps.ppe.source = src == "mixed" ? PpeSource::mixed : PpeSource::number_density;
+      s.mps.ppe.relaxation = pr->number("relaxation", Range{0, 1}, "(weight of the number-density error in the mixed source)", s.mps.ppe.relaxation);
+      if (s.mps.ppe.source == PpeSource::number_density && pr->has("relaxation"))
+        pr->fail(pr->full("relaxation"), "no key with source = \"number_density\" (relaxation weighs the density error of the mixed source)");
+      s.mps.ppe.tolerance = pr->number("tolerance", Range{0, 1e-2, true, true}, "(relative residual of the linear solve)", s.mps.ppe.tolerance);
+      const Real it = pr->number("max_iterations", Range{1, 1e6}, "(a whole number)", s.mps.ppe.max_iterations);
+      if (it != std::floor(it)) pr->fail(pr->full("max_iterations"), "a whole number in [1, 1e+06], got " + fmt(it));
+      s.mps.ppe.max_iterations = static_cast<int>(it);
+      s.mps.clip_negative_pressure = pr->boolean("clip_negative", true);
+      pr->finish();
     }
     const std::string v = m.choice("viscosity", {"laminar", "none"}, "laminar");
     s.mps.viscosity = v == "laminar" ? ViscosityModel::laminar : ViscosityModel::none;
@@ -378,6 +403,10 @@ Scene parse_scene(const json& j, const std::string& file) {
       s.mps.collision.restitution = c->number("restitution", Range{0, 1}, "", 0.2);
       c->finish();
     }
+    // The semi-implicit step is limited by the flow, not by sound: the pressure it solves for
+    // acts over the whole step, so its force number is smaller (0.1: hydrostatic pressures within
+    // 2.5% at 6 DL depth in scenes/hydrostatic.json; 0.25 gives 10%).
+    if (s.mps.scheme == PressureScheme::semi_implicit) s.mps.force_number = 0.1;
     if (auto t = m.optional_object("time_step")) {
       s.mps.cfl = t->number("cfl", Range{0, 1, true, false}, "", s.mps.cfl);
       s.mps.viscous_number = t->number("viscous_number", Range{0, 0.5, true, false}, "", s.mps.viscous_number);
@@ -499,7 +528,7 @@ Scene parse_scene(const json& j, const std::string& file) {
   // c0 must keep the flow weakly compressible: c0 >= 10 sqrt(2 g H) (Mach <= 0.1).
   const Real g = std::hypot(s.gravity.x, s.gravity.y);
   const Real u_est = std::sqrt(2 * g * s.fluid_height());
-  if (!s.mps.allow_low_sound_speed && s.mps.sound_speed < 10 * u_est)
+  if (s.mps.scheme == PressureScheme::weakly_compressible && !s.mps.allow_low_sound_speed && s.mps.sound_speed < 10 * u_est)
     throw SceneError(file, "mps.equation_of_state.sound_speed",
                      "at least 10 sqrt(2 g H) = " + fmt(10 * u_est) + " m/s for the fluid height H = " + fmt(s.fluid_height()) +
                          " m (or set allow_low_sound_speed), got " + fmt(s.mps.sound_speed));

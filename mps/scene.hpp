@@ -20,6 +20,8 @@ struct SceneError : std::runtime_error {
 
 enum class WeightKind { cubic_spiky, koshizuka_oka_1996 };
 enum class ViscosityModel { none, laminar };
+enum class PressureScheme { weakly_compressible, semi_implicit };
+enum class PpeSource { number_density, mixed };
 enum class FoamTurbulence { laminar, kOmegaSST };
 
 struct Scene {
@@ -135,10 +137,19 @@ struct Scene {
     WeightKind weight = WeightKind::cubic_spiky;
     Real re_over_DL = 3.5;        // re = re_over_DL * DL
     Real beta = 0.97;             // free surface where n* <= beta n0
+    /// How pressure follows from the particles: the Tait equation of state (weakly compressible,
+    /// `equation_of_state`) or a pressure Poisson equation (semi-implicit, `pressure`).
+    PressureScheme scheme = PressureScheme::weakly_compressible;
     Real gamma = 7;               // Tait exponent
     Real sound_speed = 0;         // c0, m/s
     bool allow_low_sound_speed = false;
     bool clip_negative_pressure = true;  // tension is not sustained: p = max(p, 0)
+    struct Ppe {  // the semi-implicit scheme's pressure Poisson equation (models/ppe_source.hpp)
+      PpeSource source = PpeSource::mixed;
+      Real relaxation = 0.01;     // gamma of the mixed source: weight of the number-density error
+      Real tolerance = 1e-8;      // relative residual |b - A p| / |b| of the linear solve
+      int max_iterations = 2000;  // a solve that needs more stops the run as diverged
+    } ppe;
     ViscosityModel viscosity = ViscosityModel::laminar;
     struct Turbulence {       // LES-SPS (models/sps_smagorinsky.hpp)
       bool enabled = false;
@@ -150,9 +161,9 @@ struct Scene {
       Real distance_over_DL = 0.5;  // alpha
       Real restitution = 0.2;       // e
     } collision;
-    Real cfl = 0.2;               // dt <= cfl DL / (c0 + u_max)
+    Real cfl = 0.2;               // dt <= cfl DL / (c0 + u_max); semi-implicit: cfl DL / u_max
     Real viscous_number = 0.125;  // dt <= viscous_number DL^2 / nu
-    Real force_number = 0.25;     // dt <= force_number sqrt(DL / |a|_max)
+    Real force_number = 0.25;     // dt <= force_number sqrt(DL / |a|_max); semi-implicit default 0.1
     Real min_dt = 1e-9;           // s; a smaller dt is a collapse
     std::optional<Real> fixed_dt; // s; every step takes it (stability campaigns): a step whose
                                   // limits above fall below it stops the run as diverged

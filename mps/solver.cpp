@@ -5,16 +5,20 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "mps/boundaries/free_surface.hpp"
 #include "mps/boundaries/ghost_pressure.hpp"
 #include "mps/loop.hpp"
 #include "mps/models/collision_koshizuka1998.hpp"
 #include "mps/models/eos_tait.hpp"
+#include "mps/models/ppe_source.hpp"
 #include "mps/models/settling_damping.hpp"
 #include "mps/models/sps_smagorinsky.hpp"
 #include "mps/models/viscosity_laminar.hpp"
+#include "mps/operators/divergence.hpp"
 #include "mps/operators/number_density.hpp"
+#include "mps/operators/pressure_gradient_koshizuka1996.hpp"
 #include "mps/operators/pressure_gradient_toyota2005.hpp"
 
 namespace mps {
@@ -22,7 +26,8 @@ namespace {
 
 // Neighbour lists are built at x^n with radius re + skin and used again at x* (step 3, 4); the
 // skin covers the relative motion of a pair within one step (checked every step).
-constexpr Real skin_over_DL = 0.2;
+// The semi-implicit scheme's steps are longer (no sound speed in its limit): a wider skin.
+Real skin_over_DL(const Scene& s) { return s.mps.scheme == PressureScheme::semi_implicit ? 0.5 : 0.2; }
 
 std::variant<CubicSpiky, KoshizukaOka1996> make_weight(const Scene& s) {
   const Real re = s.re();
@@ -40,7 +45,7 @@ Box grid_bounds(const Scene& s) {
 }  // namespace
 
 Solver::Solver(const Scene& scene, InitialParticles particles)
-    : scene_(scene), weight_(make_weight(scene)), re_(scene.re()), skin_(skin_over_DL * scene.mps.DL),
+    : scene_(scene), weight_(make_weight(scene)), re_(scene.re()), skin_(skin_over_DL(scene) * scene.mps.DL),
       fluid_(std::move(particles.fluid)), wall_(std::move(particles.wall)) {
   std::visit([&](const auto& w) { lattice_ = lattice_constants(w, scene.mps.DL); }, weight_);
   const Real radius = re_ + skin_;
@@ -64,13 +69,12 @@ Solver::Solver(const Scene& scene, InitialParticles particles)
     apply_order(wall_.wall_of, order, scratch_i_);
     for (auto& k : wall_.wall_of) k = new_index[k];
     // Wall-wall part of the number density, fixed for the run.
-    NeighbourList ww;
-    ww.reset(nw, capacity);
+    ww_.reset(nw, capacity);
     find_neighbours(wall_grid_, wall_.x.data(), wall_.y.data(), wall_.x.data(), wall_.y.data(), nw,
-                    nullptr, re_, true, ww);
+                    nullptr, re_, true, ww_);
     std::visit([&](const auto& w) {
       for_each_particle(nw, [&](int i) {
-        wall_.n_static[i] = number_density_sum(w, wall_.x[i], wall_.y[i], wall_.x.data(), wall_.y.data(), ww.of(i));
+        wall_.n_static[i] = number_density_sum(w, wall_.x[i], wall_.y[i], wall_.x.data(), wall_.y.data(), ww_.of(i));
       });
     }, weight_);
   }
@@ -107,6 +111,11 @@ Solver::Solver(const Scene& scene, InitialParticles particles)
   ff_.reset(total_particles_, capacity);
   fw_.reset(total_particles_, capacity);
   wf_.reset(nw, capacity);
+  if (scene.mps.scheme == PressureScheme::semi_implicit) {  // the Poisson nodes: fluid, then walls
+    const std::size_t nodes = total_particles_ + nw;
+    for (auto* a : {&node_x_, &node_y_, &node_p_, &node_source_, &div_u_}) a->reserve(nodes);
+    node_dirichlet_.reserve(nodes);
+  }
   refresh_diagnostics();
   max_accel_ = std::hypot(scene.gravity.x, scene.gravity.y);
   clock_.dt = next_dt_();
@@ -224,7 +233,15 @@ void Solver::number_density_(const W& w) {
 }
 
 // 3b. Free surface (n* <= beta n0: p = 0), Tait pressure elsewhere; ghosts take their wall's.
+// (The semi-implicit scheme has no equation of state: its pressure is its Poisson solution,
+// step 3c; here it only marks the free surface and keeps the pressures it has.)
 void Solver::pressure_() {
+  if (scene_.mps.scheme == PressureScheme::semi_implicit) {
+    const Real n0 = lattice_.n0, beta = scene_.mps.beta;
+    for_each_particle(fluid_.size(), [&](int i) { fluid_.free_surface[i] = on_free_surface(fluid_.n[i], beta, n0); });
+    for_each_particle(wall_.size(), [&](int k) { wall_.free_surface[k] = on_free_surface(wall_.n[k], beta, n0); });
+    return;
+  }
   const Real n0 = lattice_.n0, beta = scene_.mps.beta;
   const TaitEos eos{scene_.fluid.density, scene_.mps.sound_speed, scene_.mps.gamma, n0, scene_.mps.clip_negative_pressure};
   FluidParticles& f = fluid_;
@@ -247,19 +264,114 @@ void Solver::pressure_() {
   });
 }
 
-// 4. Pressure gradient at x* (Toyota): u^{n+1} = u* - dt/rho0 grad p, x^{n+1} = x^n + dt u^{n+1}.
+// 3c. Semi-implicit scheme: the pressure Poisson equation at x* on the fluid and wall particles
+//     (models/ppe_source.hpp, operators/pressure_poisson.hpp). Dirichlet nodes: the free surface
+//     (p = 0) and the open boundaries' buffers (their hydrostatic pressure); ghosts are not nodes
+//     and take their wall's pressure afterwards. Walls are at rest: u = 0 in <div u*>.
+template <class W>
+void Solver::semi_implicit_pressure_(const W& w, Real dt) {
+  FluidParticles& f = fluid_;
+  const int nf = f.size(), nw = wall_.size(), n = nf + nw;
+  const Real n0 = lattice_.n0, rho0 = scene_.fluid.density;
+  const auto& ppe = scene_.mps.ppe;
+  const Real div_scale = dim / n0;
+  const bool mixed = ppe.source == PpeSource::mixed;
+  for (auto* a : {&node_x_, &node_y_, &node_p_, &node_source_, &div_u_}) a->resize(n);
+  node_dirichlet_.resize(n);
+  const Real ramp = ramp_at_(clock_.t);
+  const PpeSourceNumberDensity density_source{rho0, n0};
+  const PpeSourceMixed mixed_source{rho0, n0, ppe.relaxation};
+  for_each_particle(nf, [&](int i) {
+    Real div = 0;
+    if (mixed) {
+      const Vec2 u_i{f.u[i], f.v[i]};
+      div = divergence_sum(w, f.x[i], f.y[i], u_i, f.x.data(), f.y.data(), f.u.data(), f.v.data(), ff_.of(i));
+      if (nw > 0) div += divergence_sum(w, f.x[i], f.y[i], u_i, wall_.x.data(), wall_.y.data(), nullptr, nullptr, fw_.of(i));
+      div *= div_scale;
+    }
+    node_x_[i] = f.x[i];
+    node_y_[i] = f.y[i];
+    node_source_[i] = mixed ? mixed_source(f.n[i], div, dt) : density_source(f.n[i], 0, dt);
+    node_dirichlet_[i] = f.free_surface[i] || f.role[i];
+    switch (static_cast<Role>(f.role[i])) {
+      case Role::inflow: node_p_[i] = inflow_->pressure(f.y[i], ramp); break;
+      case Role::outflow: node_p_[i] = outflow_->pressure(f.y[i], ramp); break;
+      default: node_p_[i] = f.free_surface[i] ? Real(0) : f.p[i];
+    }
+  });
+  for_each_particle(nw, [&](int k) {
+    Real div = 0;
+    if (mixed && wall_.is_wall[k]) {  // a wall at rest: sum over its fluid neighbours of u_j . r_ij w / r^2
+      div = div_scale * divergence_sum(w, wall_.x[k], wall_.y[k], Vec2{}, f.x.data(), f.y.data(), f.u.data(), f.v.data(), wf_.of(k));
+    }
+    const int i = nf + k;
+    node_x_[i] = wall_.x[k];
+    node_y_[i] = wall_.y[k];
+    node_source_[i] = mixed ? mixed_source(wall_.n[k], div, dt) : density_source(wall_.n[k], 0, dt);
+    node_dirichlet_[i] = !wall_.is_wall[k] || wall_.free_surface[k];
+    node_p_[i] = node_dirichlet_[i] ? Real(0) : wall_.p[k];
+  });
+  // <lap p>_i over the fluid and wall particles within re (ghosts are behind the wall layer)
+  auto neighbours = [&](int i, auto&& visit) {
+    if (i < nf) {
+      for (const int j : ff_.of(i)) visit(j);
+      if (nw > 0)
+        for (const int k : fw_.of(i))
+          if (wall_.is_wall[k]) visit(nf + k);
+    } else {
+      const int k = i - nf;
+      for (const int j : wf_.of(k)) visit(j);
+      for (const int l : ww_.of(k))
+        if (wall_.is_wall[l]) visit(nf + l);
+    }
+  };
+  const auto r = ppe_.solve(w, 2.0 * dim / (lattice_.lambda * n0), n, node_x_.data(), node_y_.data(), node_dirichlet_.data(),
+                            node_source_.data(), node_p_.data(), neighbours, ppe.tolerance, ppe.max_iterations);
+  ++stats_.ppe_solves;
+  stats_.ppe_iterations += r.iterations;
+  stats_.ppe_max_iterations = std::max(stats_.ppe_max_iterations, r.iterations);
+  stats_.ppe_max_residual = std::max(stats_.ppe_max_residual, r.residual);
+  if (!r.converged) {
+    char buf[256];
+    std::snprintf(buf, sizeof buf,
+                  "pressure Poisson equation not solved: relative residual %.3g after %d iterations (mps.pressure.tolerance = %.3g, "
+                  "max_iterations = %d)", r.residual, r.iterations, ppe.tolerance, ppe.max_iterations);
+    ppe_failure_ = buf;
+  }
+  const bool clip = scene_.mps.clip_negative_pressure;
+  for_each_particle(nf, [&](int i) { f.p[i] = clip ? std::max(node_p_[i], Real(0)) : node_p_[i]; });
+  for_each_particle(nw, [&](int k) { if (wall_.is_wall[k]) wall_.p[k] = clip ? std::max(node_p_[nf + k], Real(0)) : node_p_[nf + k]; });
+  for_each_particle(nw, [&](int k) {
+    if (!wall_.is_wall[k]) wall_.p[k] = ghost_pressure(wall_.p.data(), wall_.wall_of[k]);
+  });
+}
+
+// 4. Pressure gradient at x*: u^{n+1} = u* - dt/rho0 grad p, x^{n+1} = x^n + dt u^{n+1}. Toyota's
+//    symmetric (p_i + p_j) form, or, in the semi-implicit scheme, Koshizuka & Oka's (p_j - p^_i).
 template <class W>
 void Solver::pressure_gradient_(const W& w, Real dt) {
   FluidParticles& f = fluid_;
   const Real scale = -Real(dim) / (lattice_.n0 * scene_.fluid.density);
   const bool walls = wall_.size() > 0;
-  for_each_particle(f.size(), [&](int i) {
-    Vec2 sum = pressure_gradient_toyota2005_sum(w, f.x[i], f.y[i], f.p[i], f.x.data(), f.y.data(), f.p.data(), ff_.of(i));
-    if (walls)
-      sum += pressure_gradient_toyota2005_sum(w, f.x[i], f.y[i], f.p[i], wall_.x.data(), wall_.y.data(), wall_.p.data(), fw_.of(i));
-    f.ax_pressure[i] = scale * sum.x;
-    f.ay_pressure[i] = scale * sum.y;
-  });
+  if (scene_.mps.scheme == PressureScheme::semi_implicit) {
+    for_each_particle(f.size(), [&](int i) {
+      Real p_hat = support_min_pressure(w, f.x[i], f.y[i], f.p[i], f.x.data(), f.y.data(), f.p.data(), ff_.of(i));
+      if (walls) p_hat = support_min_pressure(w, f.x[i], f.y[i], p_hat, wall_.x.data(), wall_.y.data(), wall_.p.data(), fw_.of(i));
+      Vec2 sum = pressure_gradient_koshizuka1996_sum(w, f.x[i], f.y[i], p_hat, f.x.data(), f.y.data(), f.p.data(), ff_.of(i));
+      if (walls)
+        sum += pressure_gradient_koshizuka1996_sum(w, f.x[i], f.y[i], p_hat, wall_.x.data(), wall_.y.data(), wall_.p.data(), fw_.of(i));
+      f.ax_pressure[i] = scale * sum.x;
+      f.ay_pressure[i] = scale * sum.y;
+    });
+  } else {
+    for_each_particle(f.size(), [&](int i) {
+      Vec2 sum = pressure_gradient_toyota2005_sum(w, f.x[i], f.y[i], f.p[i], f.x.data(), f.y.data(), f.p.data(), ff_.of(i));
+      if (walls)
+        sum += pressure_gradient_toyota2005_sum(w, f.x[i], f.y[i], f.p[i], wall_.x.data(), wall_.y.data(), wall_.p.data(), fw_.of(i));
+      f.ax_pressure[i] = scale * sum.x;
+      f.ay_pressure[i] = scale * sum.y;
+    });
+  }
   max_accel_ = max_over_particles(f.size(), [&](int i) {
     if (f.role[i]) return Real(0);
     f.u[i] += dt * f.ax_pressure[i];
@@ -310,7 +422,7 @@ void Solver::open_boundaries_(Real dt) {
   if (auto e = outflow_->step(fluid_, pool_, dt, ramp_at_(clock_.t))) boundary_failure_ = e;
 }
 
-// 6. dt = min( cfl DL/(c0 + u_max), viscous DL^2/nu, force sqrt(DL/|a|_max) ), or the scene's
+// 6. dt = min( cfl DL/(c0 + u_max), viscous DL^2/nu, force sqrt(DL/max(|a|_max, |g|)) ), or the scene's
 // fixed dt (checked against that limit in step()).
 Real Solver::next_dt_() const {
   return scene_.mps.fixed_dt ? *scene_.mps.fixed_dt : stable_dt_();
@@ -319,10 +431,16 @@ Real Solver::next_dt_() const {
 Real Solver::stable_dt_() const {
   const auto& m = scene_.mps;
   const Real DL = m.DL;
-  Real dt = m.cfl * DL / (m.sound_speed + max_speed());
+  // the semi-implicit scheme has no sound speed: its Courant limit is on the flow speed
+  const Real c = m.scheme == PressureScheme::semi_implicit ? Real(0) : m.sound_speed;
+  const Real u_max = max_speed();
+  Real dt = c + u_max > 0 ? m.cfl * DL / (c + u_max) : std::numeric_limits<Real>::infinity();
   if (m.viscosity == ViscosityModel::laminar && scene_.fluid.kinematic_viscosity > 0)
     dt = std::min(dt, m.viscous_number * DL * DL / scene_.fluid.kinematic_viscosity);
-  if (max_accel_ > 0) dt = std::min(dt, m.force_number * std::sqrt(DL / max_accel_));
+  // the force limit on the largest acceleration, never less than gravity's (at rest, or while the
+  // start-up ramp holds gravity back, the measured one is ~0 and would let dt run away)
+  const Real a = std::max(max_accel_, std::hypot(scene_.gravity.x, scene_.gravity.y));
+  if (a > 0) dt = std::min(dt, m.force_number * std::sqrt(DL / a));
   return dt;
 }
 
@@ -333,12 +451,15 @@ void Solver::step_(const W& w) {
   explicit_forces_(w, dt);       // 2
   number_density_(w);            // 3
   pressure_();
+  if (scene_.mps.scheme == PressureScheme::semi_implicit) semi_implicit_pressure_(w, dt);
   pressure_gradient_(w, dt);     // 4
   if (scene_.mps.collision.enabled) collisions_(dt);
   if (scene_.settling.enabled) settle_(dt);
   if (open()) open_boundaries_(dt);  // 5
   clock_.t += dt;                // 6
   ++clock_.step;
+  stats_.dt_min = stats_.dt_max > 0 ? std::min(stats_.dt_min, dt) : dt;
+  stats_.dt_max = std::max(stats_.dt_max, dt);
   clock_.dt = next_dt_();
 }
 
@@ -351,10 +472,11 @@ std::optional<HealthFailure> Solver::step() {
   }
   if (2 * max_step_displacement_ > skin_) {
     std::snprintf(buf, sizeof buf, "a particle moved %.3g DL in one step, more than half the neighbour-list skin (%.2g DL)",
-                  max_step_displacement_ / scene_.mps.DL, skin_over_DL);
+                  max_step_displacement_ / scene_.mps.DL, skin_over_DL(scene_));
     return HealthFailure{buf};
   }
   if (boundary_failure_) return HealthFailure{*boundary_failure_};
+  if (ppe_failure_) return HealthFailure{*ppe_failure_};
   if (open() && fluid_.size() + pool_.stored() != total_particles_) {
     std::snprintf(buf, sizeof buf, "particle count not conserved: %d active + %d stored != %d", fluid_.size(), pool_.stored(),
                   total_particles_);

@@ -4,7 +4,9 @@
 //   1. neighbour lists at x^n (cell-linked list, rebuilt every step, particles reordered by cell)
 //   2. explicit forces: nu lap u (+ SPS stress) + g -> u*, x*
 //   3. number density n* -> free surface (n* <= beta n0) -> p from the Tait equation of state
+//      (semi-implicit scheme: p from the pressure Poisson equation, p = 0 on the free surface)
 //   4. Toyota's pressure gradient               -> u^{n+1}, x^{n+1}
+//      (semi-implicit scheme: Koshizuka & Oka's, with the support's smallest pressure)
 //   4b. particle collisions and start-up settling, when the scene asks for them
 //   5. open boundaries: inflow buffer moved and released, outflow to the storage pool
 //   6. time-step control and health checks
@@ -21,11 +23,21 @@
 #include "mps/health.hpp"
 #include "mps/lattice.hpp"
 #include "mps/neighbour_search.hpp"
+#include "mps/operators/pressure_poisson.hpp"
 #include "mps/operators/weight_function.hpp"
 #include "mps/particles.hpp"
 #include "mps/scene.hpp"
 
 namespace mps {
+
+/// What the run has done since it (or its restart) began: for run.json and the campaigns.
+struct StepStatistics {
+  Real dt_min = 0, dt_max = 0;     // the time steps taken
+  long ppe_solves = 0;             // semi-implicit: pressure Poisson solves,
+  long ppe_iterations = 0;         //   their iterations in all,
+  int ppe_max_iterations = 0;      //   the most one solve took,
+  Real ppe_max_residual = 0;       //   and the largest relative residual one ended with
+};
 
 /// What a checkpoint holds beyond the particle arrays.
 struct Clock {
@@ -52,6 +64,7 @@ class Solver {
   const LatticeConstants& lattice() const { return lattice_; }
   Real re() const { return re_; }
   Real max_speed() const;
+  const StepStatistics& statistics() const { return stats_; }
   /// Recomputes n, p of fluid and walls at the current positions (after a restart load or at t = 0).
   void refresh_diagnostics();
 
@@ -74,6 +87,7 @@ class Solver {
   template <class W> void explicit_forces_(const W& w, Real dt);
   template <class W> void number_density_(const W& w);
   void pressure_();
+  template <class W> void semi_implicit_pressure_(const W& w, Real dt);
   template <class W> void pressure_gradient_(const W& w, Real dt);
   void collisions_(Real dt);
   void settle_(Real dt);
@@ -92,6 +106,13 @@ class Solver {
   WallParticles wall_;
   CellGrid fluid_grid_, wall_grid_;
   NeighbourList ff_, fw_, wf_;  // fluid->fluid, fluid->wall, wall->fluid
+  NeighbourList ww_;            // wall->wall (fixed): the semi-implicit scheme's wall rows
+  // the semi-implicit scheme: the Poisson equation on fluid + wall nodes (fluid first), reused
+  PressurePoisson ppe_;
+  std::vector<Real> node_x_, node_y_, node_p_, node_source_, div_u_;
+  std::vector<std::uint8_t> node_dirichlet_;
+  std::optional<std::string> ppe_failure_;
+  StepStatistics stats_;
   Clock clock_;
   Real max_step_displacement_ = 0, max_accel_ = 0;
   // reorder scratch (reused every step)

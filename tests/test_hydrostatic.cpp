@@ -13,19 +13,11 @@ TEST(Hydrostatic, PressureIsRhoGDepth) {
   const auto& run = test::run_once("scenes/hydrostatic.json", "hydrostatic");
   ASSERT_EQ(run.status, run_completed);
   const Scene& scene = run.scene;
-  const test::Table t = test::read_csv(run.dir + "/probes.csv");
   const double rho = scene.fluid.density, g = 9.81, h = scene.fluid_blocks[0].max.y;
-  const double settled = scene.settling.until + 0.4;  // 0.4 s after the damping is switched off
-  const auto time = t.column("t"), speed = t.column("max_speed");
-  for (std::size_t k = 0; k < scene.observers.pressure_points.size(); ++k) {
-    const auto p = t.column("p" + std::to_string(k));
-    double sum = 0;
-    int count = 0;
-    for (std::size_t r = 0; r < time.size(); ++r)
-      if (time[r] >= settled) { sum += p[r]; ++count; }
-    ASSERT_GT(count, 20);
+  const auto p = test::settled_pressures(run);
+  for (std::size_t k = 0; k < p.size(); ++k) {
     const double y = scene.observers.pressure_points[k].y, expected = rho * g * (h - y);
-    EXPECT_NEAR(sum / count, expected, 0.02 * expected) << "at y = " << y << " m";
+    EXPECT_NEAR(p[k], expected, 0.02 * expected) << "at y = " << y << " m";
   }
 }
 

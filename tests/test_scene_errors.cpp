@@ -58,6 +58,24 @@ const BadScene cases[] = {
      "at least 10 sqrt(2 g H) = 14.0071 m/s"},
     {"negative snapshot interval", [](json& j) { j["time"]["snapshot_interval"] = -0.1; }, "time.snapshot_interval", "a number > 0 s"},
     {"end time negative", [](json& j) { j["time"]["end"] = -1.0; }, "time.end", "a number > 0 s, got -1"},
+    {"unknown pressure scheme", [](json& j) { j["mps"]["pressure"] = {{"scheme", "fully_implicit"}}; }, "mps.pressure.scheme",
+     "one of \"weakly_compressible\", \"semi_implicit\", got \"fully_implicit\""},
+    {"semi-implicit with an equation of state", [](json& j) { j["mps"]["pressure"] = {{"scheme", "semi_implicit"}}; },
+     "mps.equation_of_state", "no equation of state with mps.pressure.scheme = \"semi_implicit\""},
+    {"a Poisson key for the weakly compressible scheme", [](json& j) { j["mps"]["pressure"] = {{"tolerance", 1e-6}}; },
+     "mps.pressure.tolerance", "no key: it belongs to mps.pressure.scheme = \"semi_implicit\""},
+    {"semi-implicit tolerance out of range", [](json& j) {
+       j["mps"].erase("equation_of_state");
+       j["mps"]["pressure"] = {{"scheme", "semi_implicit"}, {"tolerance", 0.5}};
+     }, "mps.pressure.tolerance", "a number in (0, 0.01) (relative residual of the linear solve), got 0.5"},
+    {"semi-implicit iterations not whole", [](json& j) {
+       j["mps"].erase("equation_of_state");
+       j["mps"]["pressure"] = {{"scheme", "semi_implicit"}, {"max_iterations", 10.5}};
+     }, "mps.pressure.max_iterations", "a whole number in [1, 1e+06], got 10.5"},
+    {"relaxation without the mixed source", [](json& j) {
+       j["mps"].erase("equation_of_state");
+       j["mps"]["pressure"] = {{"scheme", "semi_implicit"}, {"source", "number_density"}, {"relaxation", 0.05}};
+     }, "mps.pressure.relaxation", "no key with source = \"number_density\""},
     {"unknown extra field", [](json& j) { j["output"] = {{"extra_fields", {"vorticity"}}}; }, "output.extra_fields[0]", "one of \"free_surface\""},
     {"observer line outside", [](json& j) { j["observers"]["surge_front"] = {{"from", {0.001, 0.001}}, {"to", {2.0, 0.001}}}; },
      "observers.surge_front.to", "a point inside the domain"},

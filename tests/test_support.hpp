@@ -107,6 +107,9 @@ inline double interpolate(const std::vector<double>& x, const std::vector<double
 #include <map>
 #include <memory>
 
+#include <fstream>
+#include <nlohmann/json.hpp>
+
 #include "mps/run.hpp"
 
 namespace mps::test {
@@ -126,6 +129,46 @@ inline const SceneRun& run_once(const std::string& scene_file, const std::string
     r->status = run(r->scene, {r->dir, 0, false, false});
   }
   return *r;
+}
+
+/// Time-mean of each pressure probe from 0.4 s after the settling drag has stopped to the end
+/// (NaN for a probe with fewer than 20 rows there).
+inline std::vector<double> settled_pressures(const SceneRun& run) {
+  const Table t = read_csv(run.dir + "/probes.csv");
+  const double settled = run.scene.settling.until + 0.4;
+  const auto time = t.column("t");
+  std::vector<double> means;
+  for (std::size_t k = 0; k < run.scene.observers.pressure_points.size(); ++k) {
+    const auto p = t.column("p" + std::to_string(k));
+    double sum = 0;
+    int count = 0;
+    for (std::size_t r = 0; r < time.size(); ++r)
+      if (time[r] >= settled) { sum += p[r]; ++count; }
+    means.push_back(count >= 20 ? sum / count : std::numeric_limits<double>::quiet_NaN());
+  }
+  return means;
+}
+
+/// A shipped scene with its JSON changed by `patch` (a scheme variant), run once per test process.
+template <class Patch>
+const SceneRun& run_variant_once(const std::string& scene_file, const std::string& name, Patch&& patch) {
+  static std::map<std::string, std::unique_ptr<SceneRun>> runs;
+  auto& r = runs[name];
+  if (!r) {
+    std::ifstream in(source_path(scene_file));
+    nlohmann::json j = nlohmann::json::parse(in);
+    patch(j);
+    r = std::make_unique<SceneRun>(SceneRun{parse_scene(j, source_path(scene_file)), scratch_dir(name), run_error});
+    r->status = run(r->scene, {r->dir, 0, false, false});
+  }
+  return *r;
+}
+
+/// The semi-implicit variant of a weakly compressible scene: the pressure block in place of the
+/// equation of state, everything else as shipped.
+inline void semi_implicit(nlohmann::json& j) {
+  j["mps"].erase("equation_of_state");
+  j["mps"]["pressure"] = {{"scheme", "semi_implicit"}};
 }
 
 }  // namespace mps::test

@@ -50,6 +50,18 @@ void write_run_record(const std::string& path, const Solver& solver, int threads
                          {"q_out_deviation", h->q_out / s.q() - 1}};
     }
   }
+  const StepStatistics& stat = solver.statistics();
+  j["pressure_scheme"] = s.mps.scheme == PressureScheme::semi_implicit ? "semi_implicit" : "weakly_compressible";
+  j["time_step"] = {{"min", stat.dt_min},
+                    {"max", stat.dt_max},
+                    {"mean", solver.clock().step > 0 ? solver.clock().t / solver.clock().step : 0.0},
+                    {"note", "min and max over the steps since the run (or its restart) began; mean = time reached / steps"}};
+  if (s.mps.scheme == PressureScheme::semi_implicit)
+    j["pressure_poisson"] = {{"solves", stat.ppe_solves},
+                             {"mean_iterations", stat.ppe_solves > 0 ? double(stat.ppe_iterations) / stat.ppe_solves : 0.0},
+                             {"max_iterations", stat.ppe_max_iterations},
+                             {"max_residual", stat.ppe_max_residual},
+                             {"tolerance", s.mps.ppe.tolerance}};
   j["threads"] = threads;
   j["wall_seconds"] = wall_seconds;
   j["cpu_seconds"] = cpu_seconds;

@@ -3,7 +3,8 @@
 //
 //   <div u>_i = d/n0 sum_{j != i} (u_j - u_i) . (r_j - r_i) / |r_j - r_i|^2 w_ij
 //
-// Returns the sum over one neighbour set; the caller scales the total by d/n0.
+// Returns the sum over one neighbour set; the caller scales the total by d/n0. Pass null for a
+// field that is zero on these sources (walls at rest).
 #include <span>
 
 #include "mps/types.hpp"
@@ -17,7 +18,8 @@ Real divergence_sum(const W& w, Real xi, Real yi, Vec2 u_i, const Real* xj, cons
   for (const int j : js) {
     const Real dx = xj[j] - xi, dy = yj[j] - yi;
     const Real r2 = dx * dx + dy * dy;
-    div += ((uj[j] - u_i.x) * dx + (vj[j] - u_i.y) * dy) * w.of_r2(r2) / r2;
+    const Real u_j = uj ? uj[j] : Real(0), v_j = vj ? vj[j] : Real(0);
+    div += ((u_j - u_i.x) * dx + (v_j - u_i.y) * dy) * w.of_r2(r2) / r2;
   }
   return div;
 }

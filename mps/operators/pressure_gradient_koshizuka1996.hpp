@@ -1,0 +1,43 @@
+#pragma once
+// MPS pressure gradient of Koshizuka & Oka (1996, Nucl. Sci. Eng. 123), the classic semi-implicit scheme's:
+//
+//   <grad p>_i = d/n0 sum_{j != i} (p_j - p^_i) (r_j - r_i) / |r_j - r_i|^2 w_ij,
+//   p^_i = min(p_i, min_{j: w_ij > 0} p_j)
+//
+// Subtracting the smallest pressure of the support makes every pair term repulsive (p_j - p^_i
+// >= 0), which keeps particles apart; the gradient of a constant field is zero.
+// The sums are over one neighbour set each; the caller takes the minimum over all its sets
+// first, then sums, and scales the total by d/n0.
+#include <algorithm>
+#include <span>
+
+#include "mps/types.hpp"
+
+namespace mps {
+
+/// min(p_hat, p_j) over the neighbours j of one set inside the support (w_ij > 0).
+template <class W>
+Real support_min_pressure(const W& w, Real xi, Real yi, Real p_hat, const Real* xj, const Real* yj, const Real* p,
+                          std::span<const int> js) {
+  for (const int j : js) {
+    const Real dx = xj[j] - xi, dy = yj[j] - yi;
+    if (w.of_r2(dx * dx + dy * dy) > 0) p_hat = std::min(p_hat, p[j]);
+  }
+  return p_hat;
+}
+
+template <class W>
+Vec2 pressure_gradient_koshizuka1996_sum(const W& w, Real xi, Real yi, Real p_hat, const Real* xj, const Real* yj,
+                                         const Real* p, std::span<const int> js) {
+  Vec2 g;
+  for (const int j : js) {
+    const Real dx = xj[j] - xi, dy = yj[j] - yi;
+    const Real r2 = dx * dx + dy * dy;
+    const Real f = (p[j] - p_hat) * w.of_r2(r2) / r2;
+    g.x += f * dx;
+    g.y += f * dy;
+  }
+  return g;
+}
+
+}  // namespace mps

@@ -1,0 +1,88 @@
+// The semi-implicit pressure scheme (mps.pressure.scheme = "semi_implicit": a pressure Poisson
+// equation, Koshizuka & Oka 1996, with the mixed source of Tanaka & Masunaga 2010) on the
+// checks of the weakly compressible one, each run from the shipped scene with only its pressure
+// block changed:
+//   hydrostatic tank: every Poisson solve ends below the scene's tolerance; the pressure
+//     difference between the three depths is rho g dy within 2% (the hydrostatic law, free of
+//     where the surface is); the pressure at each depth within 2% of rho g (h - y);
+//   dam break: the surge front within 10% RMS of Martin & Moyce Table 2 for T <= 3.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+#include "test_support.hpp"
+
+namespace mps {
+namespace {
+
+const test::SceneRun& hydrostatic() {
+  return test::run_variant_once("scenes/hydrostatic.json", "hydrostatic_semi_implicit", test::semi_implicit);
+}
+
+nlohmann::json run_record(const test::SceneRun& run) {
+  std::ifstream in(run.dir + "/run.json");
+  return nlohmann::json::parse(in);
+}
+
+TEST(SemiImplicitHydrostatic, EveryPoissonSolveMeetsTheTolerance) {
+  const auto& run = hydrostatic();
+  ASSERT_EQ(run.status, run_completed);
+  const auto j = run_record(run);
+  EXPECT_EQ(j.at("pressure_scheme"), "semi_implicit");
+  const auto& ppe = j.at("pressure_poisson");
+  EXPECT_EQ(ppe.at("solves").get<long>(), j.at("steps").get<long>());
+  EXPECT_GT(ppe.at("mean_iterations").get<double>(), 1);
+  EXPECT_LE(ppe.at("max_residual").get<double>(), run.scene.mps.ppe.tolerance * 1.0000001);
+  EXPECT_DOUBLE_EQ(ppe.at("tolerance").get<double>(), run.scene.mps.ppe.tolerance);
+}
+
+TEST(SemiImplicitHydrostatic, PressureRisesAsRhoGDepth) {
+  const auto& run = hydrostatic();
+  ASSERT_EQ(run.status, run_completed);
+  const auto p = test::settled_pressures(run);
+  const auto& pts = run.scene.observers.pressure_points;
+  const double rho_g = run.scene.fluid.density * 9.81;
+  for (std::size_t k = 1; k < p.size(); ++k) {
+    const double expected = rho_g * (pts[k - 1].y - pts[k].y);
+    EXPECT_NEAR(p[k] - p[k - 1], expected, 0.02 * expected) << "between y = " << pts[k - 1].y << " and " << pts[k].y << " m";
+  }
+}
+
+TEST(SemiImplicitHydrostatic, PressureIsRhoGDepth) {
+  const auto& run = hydrostatic();
+  ASSERT_EQ(run.status, run_completed);
+  const auto p = test::settled_pressures(run);
+  const double rho_g = run.scene.fluid.density * 9.81, h = run.scene.fluid_blocks[0].max.y;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    const double y = run.scene.observers.pressure_points[k].y, expected = rho_g * (h - y);
+    EXPECT_NEAR(p[k], expected, 0.02 * expected) << "at y = " << y << " m";
+  }
+}
+
+TEST(SemiImplicitDamBreak, SurgeFrontFollowsMartinMoyce) {
+  const auto& run = test::run_variant_once("scenes/dam_break.json", "dam_break_semi_implicit", test::semi_implicit);
+  ASSERT_EQ(run.status, run_completed);
+  const double a = run.scene.fluid_blocks[0].width(), g = 9.81;
+  const test::Table ref = test::read_csv(test::source_path("scenes/reference/martin_moyce_1952_n2_2_a2.25in_front_table2.csv"));
+  const test::Table sim = test::read_csv(run.dir + "/probes.csv");
+  std::vector<double> T, Z;
+  for (double t : sim.column("t")) T.push_back(t * std::sqrt(2 * g / a));
+  for (double z : sim.column("front_x")) Z.push_back(z / a);
+  double sum = 0;
+  int n = 0;
+  for (const auto& row : ref.rows) {
+    if (row[0] > 3.0) continue;
+    const double z = test::interpolate(T, Z, row[0]);
+    ASSERT_FALSE(std::isnan(z)) << "T = " << row[0];
+    sum += std::pow((z - row[1]) / row[1], 2);
+    ++n;
+  }
+  EXPECT_EQ(n, 13);
+  const double rms = std::sqrt(sum / n);
+  EXPECT_LE(rms, 0.10) << "RMS relative deviation of Z(T)";
+  RecordProperty("front_rms", std::to_string(rms));
+}
+
+}  // namespace
+}  // namespace mps
