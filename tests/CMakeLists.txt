@@ -54,6 +54,10 @@ set_tests_properties(compare_cli PROPERTIES TIMEOUT 600 ENVIRONMENT OMP_NUM_THRE
 add_test(NAME campaign COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/campaign_test.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test_tmp/campaign)
 set_tests_properties(campaign PROPERTIES TIMEOUT 300 ENVIRONMENT OMP_NUM_THREADS=1)
 
+# Three rows of the stability campaign: a forced time step caught, semi-implicit still water, the coarsest weir.
+add_test(NAME stability COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/stability_test.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test_tmp/stability)
+set_tests_properties(stability PROPERTIES TIMEOUT 900 ENVIRONMENT OMP_NUM_THREADS=1)
+
 # The coarse weir campaign: both methods, two resolutions each, compared with the truth run.
 add_test(NAME campaign_weir COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/campaign_weir_test.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test_tmp/campaign_weir)
 set_tests_properties(campaign_weir PROPERTIES TIMEOUT 1200 LABELS foam ENVIRONMENT OMP_NUM_THREADS=1)

@@ -1,0 +1,167 @@
+"""The stability measures of one run, for scripts/campaign's report (issue: stiff and extreme
+cases), read from what the run wrote:
+
+  scheme          mps: run.json pressure_scheme; foam: "vof maxCo C" from its scene
+  failed_time     when a diverged run stopped (run.json)
+  dt_mean, dt_min the time step: time reached / steps, and (mps) the smallest taken
+  max_speed       the largest water speed: mps, every particle snapshot (and the probes' max_speed
+                  when the scene writes it); foam, cells with alpha.water > 0.5 in the last time
+  mass_error      open channels: q_out / q_in - 1 over the averaging window (run.json
+                  hydraulics); closed mps tanks: the mean n/n0 - 1 of the fluid particles not on
+                  the free surface in the last snapshot (particle masses are fixed, so this is
+                  the volume the weakly compressible fluid lost); closed foam: none
+  pressure_noise  still water (the campaign entry's still_water_level h), completed runs: the
+                  standard deviation of p - rho g (h - y) over the fluid particles not on the
+                  free surface in the last snapshot
+  peak_pressure   the largest pressure at the scene's pressure probes (probes.csv p0, p1, ...)
+"""
+import csv
+import glob
+import json
+import math
+import os
+import re
+
+
+def _json(path):
+    try:
+        return json.load(open(path))
+    except (OSError, ValueError):
+        return None
+
+
+def _probes(d):
+    try:
+        with open(os.path.join(d, "probes.csv")) as f:
+            return list(csv.DictReader(f))
+    except OSError:
+        return []
+
+
+def _finite(v):
+    return v is not None and isinstance(v, (int, float)) and math.isfinite(v)
+
+
+def _snapshots(d):
+    """(time, fields) of each particle snapshot in d/particles.h5, fields as numpy arrays."""
+    path = os.path.join(d, "particles.h5")
+    if not os.path.exists(path):
+        return
+    import h5py
+    with h5py.File(path, "r") as f:
+        for name in sorted(f.keys(), key=lambda k: int(k.split("#")[1])):
+            try:
+                g = f[name]
+                yield g.attrs["TimeValue"], {k: g[k][:] for k in ("x", "y", "u", "v", "p", "n", "kind")}
+            except KeyError:  # a link whose snapshot file is gone
+                continue
+
+
+def _mps(d, r, still_water_level):
+    out = {"scheme": r.get("pressure_scheme", "weakly_compressible")}
+    ts = r.get("time_step", {})
+    out["dt_min"] = ts.get("min")
+    scene = _json(os.path.join(d, "scene.json")) or {}
+    n0 = r.get("n0")
+    beta = scene.get("mps", {}).get("free_surface_beta", 0.97)
+    g = math.hypot(*scene.get("gravity", [0.0, -9.81]))
+    rho = scene.get("fluid", {}).get("density", 1000.0)
+    speed, last = None, None
+    for _, s in _snapshots(d):
+        fluid = s["kind"] == 0
+        if fluid.any():
+            v = float(((s["u"][fluid] ** 2 + s["v"][fluid] ** 2) ** 0.5).max())
+            speed = v if speed is None else max(speed, v)
+        last = s
+    probes = _probes(d)
+    if probes and "max_speed" in probes[0]:
+        v = max(float(p["max_speed"]) for p in probes)
+        speed = v if speed is None else max(speed, v)
+    out["max_speed"] = speed
+    p_cols = [k for k in (probes[0].keys() if probes else []) if re.fullmatch(r"p\d+", k)]
+    if p_cols:
+        out["peak_pressure"] = max(float(p[k]) for p in probes for k in p_cols)
+    hyd = r.get("hydraulics")
+    if hyd and _finite(hyd.get("q_in")) and hyd["q_in"] > 0:
+        out["mass_error"], out["mass_error_kind"] = hyd["q_out"] / hyd["q_in"] - 1, "q_out/q_in - 1"
+    elif last is not None and n0:
+        inner = (last["kind"] == 0) & (last["n"] > beta * n0)
+        if inner.any():
+            out["mass_error"], out["mass_error_kind"] = float((last["n"][inner] / n0).mean() - 1), "mean n/n0 - 1"
+            if still_water_level and r.get("status") == "completed":  # a diverged run's last snapshot may be its start
+                dev = last["p"][inner] - rho * g * (still_water_level - last["y"][inner])
+                out["pressure_noise"] = float(dev.std())
+    return out
+
+
+def _foam_field(path, vector):
+    """The internalField of an ASCII OpenFOAM field file: a list of floats or of 3-tuples."""
+    text = open(path).read()
+    m = re.search(r"internalField\s+nonuniform\s+List<\w+>\s*(\d+)\s*\(", text)
+    if not m:
+        m = re.search(r"internalField\s+uniform\s+(\(?[^;]*\)?);", text)
+        return None if not m else m.group(1)
+    n = int(m.group(1))
+    body = text[m.end():]
+    if vector:
+        vals = re.findall(r"\(([^()]*)\)", body[: body.find(")\n;") + 1])[:n]
+        return [tuple(float(x) for x in v.split()) for v in vals]
+    return [float(x) for x in body[: body.find(")")].split()[:n]]
+
+
+def _foam(d, r):
+    scene = _json(os.path.join(d, "scene.json")) or {}
+    co = scene.get("foam", {}).get("max_courant", 0.5)
+    out = {"scheme": "vof maxCo %g" % co}
+    hyd = r.get("hydraulics")
+    if hyd and _finite(hyd.get("q_in")) and hyd["q_in"] > 0:
+        out["mass_error"], out["mass_error_kind"] = hyd["q_out"] / hyd["q_in"] - 1, "q_out/q_in - 1"
+    times = []
+    for t in glob.glob(os.path.join(d, "case", "[0-9]*")):
+        try:
+            times.append((float(os.path.basename(t)), t))
+        except ValueError:
+            pass
+    times = [t for t in sorted(times) if os.path.exists(os.path.join(t[1], "U")) and os.path.exists(os.path.join(t[1], "alpha.water"))]
+    if times and times[-1][0] > 0:
+        U = _foam_field(os.path.join(times[-1][1], "U"), True)
+        a = _foam_field(os.path.join(times[-1][1], "alpha.water"), False)
+        if isinstance(U, list) and isinstance(a, list) and len(U) == len(a):
+            wet = [math.sqrt(u[0] ** 2 + u[1] ** 2) for u, al in zip(U, a) if al > 0.5]
+            out["max_speed"] = max(wet) if wet else None
+    return out
+
+
+def measures(d, r, method, still_water_level):
+    """The stability measures of the run in d whose run.json is r (None for what does not apply)."""
+    out = {k: None for k in ("scheme", "failed_time", "dt_mean", "dt_min", "max_speed", "mass_error", "mass_error_kind",
+                             "pressure_noise", "peak_pressure")}
+    if not r or r.get("status") in (None, "not run"):
+        return out
+    out["failed_time"] = r.get("failed_time")
+    if r.get("steps") and _finite(r.get("time_reached")):
+        out["dt_mean"] = r["time_reached"] / r["steps"]
+    out.update(_mps(d, r, still_water_level) if method == "mps" else _foam(d, r))
+    return out
+
+
+def _g(v, fmt="%.3g"):
+    return "" if v is None else (fmt % v if isinstance(v, float) else str(v))
+
+
+def markdown_table(name, rows):
+    """The runs as a markdown table: where each scheme holds and where, why and when it failed."""
+    lines = ["# %s" % name, "",
+             "| run | scheme | DL or cell (m) | status | mass error | largest speed (m/s) | pressure noise (Pa) "
+             "| peak pressure (Pa) | dt mean (min) (s) | wall (s) |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        status = r["status"] or ""
+        if status == "diverged":
+            status = "diverged at t = %s s: %s" % (_g(r["failed_time"]), (r["reason"] or "").replace("|", "/"))
+        mass = "" if r["mass_error"] is None else "%.2e (%s)" % (r["mass_error"], r["mass_error_kind"])
+        dt = _g(r["dt_mean"]) + ("" if r["dt_min"] is None else " (%s)" % _g(r["dt_min"]))
+        lines.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+            r["id"], _g(r["scheme"]), _g(r["resolution"], "%g"), status, mass, _g(r["max_speed"]), _g(r["pressure_noise"]),
+            _g(r["peak_pressure"], "%.0f"), dt, _g(r["wall_seconds"], "%.1f")))
+    return "\n".join(lines) + "\n"
