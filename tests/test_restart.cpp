@@ -37,13 +37,14 @@ LastSnapshot last_snapshot(const std::string& dir) {
           h5::read<double>(g.get(), "u"), h5::read<double>(g.get(), "v"), h5::read<double>(g.get(), "p")};
 }
 
-TEST(Restart, ContinuedRunMatchesUninterrupted) {
-  const std::string scene_file = test::source_path("scenes/dam_break.json");
+/// Runs the scene to 0.06 s straight and in two halves (stopped at 0.03 s, continued as
+/// `mps run --restart DIR --end-time 0.06` does) and expects the same bits.
+void expect_restart_matches(const std::string& scene_file, const std::string& name) {
   SceneOverrides ov;
   ov.resolution = 0.00381;  // a/15, small and quick
   ov.end_time = 0.06;
   const Scene full = read_scene_file(scene_file, ov);
-  const std::string straight = test::scratch_dir("restart_straight"), split = test::scratch_dir("restart_split");
+  const std::string straight = test::scratch_dir(name + "_straight"), split = test::scratch_dir(name + "_split");
   ASSERT_EQ(run(full, {straight, 0, false, false}), run_completed);
 
   ov.end_time = 0.03;
@@ -70,6 +71,21 @@ TEST(Restart, ContinuedRunMatchesUninterrupted) {
   const auto ra = test::read_json(straight + "/run.json"), rb = test::read_json(split + "/run.json");
   EXPECT_EQ(ra["steps"], rb["steps"]);
   EXPECT_EQ(rb["status"], "completed");
+}
+
+TEST(Restart, ContinuedRunMatchesUninterrupted) {
+  expect_restart_matches(test::source_path("scenes/dam_break.json"), "restart");
+}
+
+// The semi-implicit scheme's Poisson solve starts from the last pressures, which the checkpoint
+// keeps (fluid and wall particles): the continued run is the same to the bit.
+TEST(Restart, SemiImplicitContinuedRunMatchesUninterrupted) {
+  std::ifstream in(test::source_path("scenes/dam_break.json"));
+  nlohmann::json j = nlohmann::json::parse(in);
+  test::semi_implicit(j);
+  const std::string file = test::scratch_dir("restart_si_scene") + "/dam_break_si.json";
+  std::ofstream(file) << j.dump(1);
+  expect_restart_matches(file, "restart_si");
 }
 
 TEST(Restart, RefusesACheckpointOfAnotherScene) {
