@@ -266,7 +266,8 @@ void Solver::pressure_() {
 
 // 3c. Semi-implicit scheme: the pressure Poisson equation at x* on the fluid and wall particles
 //     (models/ppe_source.hpp, operators/pressure_poisson.hpp). Dirichlet nodes: the free surface
-//     (p = 0) and the open boundaries' buffers (their hydrostatic pressure); ghosts are not nodes
+//     (p = 0) and the open boundaries' buffers (their hydrostatic pressure) but for the inflow
+//     buffer's two columns next to the section (below); ghosts are not nodes
 //     and take their wall's pressure afterwards. Walls are at rest: u = 0 in <div u*>.
 template <class W>
 void Solver::semi_implicit_pressure_(const W& w, Real dt) {
@@ -281,6 +282,13 @@ void Solver::semi_implicit_pressure_(const W& w, Real dt) {
   const Real ramp = ramp_at_(clock_.t);
   const PpeSourceNumberDensity density_source{rho0, n0};
   const PpeSourceMixed mixed_source{rho0, n0, ppe.relaxation};
+  // The inflow is a velocity boundary: the two buffer columns next to the section are unknowns
+  // (their prescribed velocity enters <div u*>, so the pressure there rises as much as it must to
+  // carry the delivered water on; held at hydrostatic, the buffer ran into the slower fluid ahead
+  // and packed it to n/n0 = 1.3 within 0.25 s); the columns behind hold their hydrostatic pressure
+  // (they lack the upstream half of their support and are flagged free surface anyway). The
+  // outflow buffer holds its hydrostatic pressure: it is the tailwater's pressure condition.
+  const Real inflow_unknown_from = inflow_ ? inflow_->section_x() - 2 * scene_.mps.DL : Real(0);
   for_each_particle(nf, [&](int i) {
     Real div = 0;
     if (mixed) {
@@ -292,7 +300,8 @@ void Solver::semi_implicit_pressure_(const W& w, Real dt) {
     node_x_[i] = f.x[i];
     node_y_[i] = f.y[i];
     node_source_[i] = mixed ? mixed_source(f.n[i], div, dt) : density_source(f.n[i], 0, dt);
-    node_dirichlet_[i] = f.free_surface[i] || f.role[i];
+    node_dirichlet_[i] = f.free_surface[i] || static_cast<Role>(f.role[i]) == Role::outflow ||
+                         (static_cast<Role>(f.role[i]) == Role::inflow && f.x[i] < inflow_unknown_from);
     switch (static_cast<Role>(f.role[i])) {
       case Role::inflow: node_p_[i] = inflow_->pressure(f.y[i], ramp); break;
       case Role::outflow: node_p_[i] = outflow_->pressure(f.y[i], ramp); break;
