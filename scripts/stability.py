@@ -79,8 +79,9 @@ def _mps(d, r, still_water_level):
         speed = v if speed is None else max(speed, v)
     out["max_speed"] = speed
     p_cols = [k for k in (probes[0].keys() if probes else []) if re.fullmatch(r"p\d+", k)]
-    if p_cols:
-        out["peak_pressure"] = max(float(p[k]) for p in probes for k in p_cols)
+    peaks = [float(p[k]) for p in probes for k in p_cols if math.isfinite(float(p[k]))]  # NaN: no water at the probe
+    if peaks:
+        out["peak_pressure"] = max(peaks)
     hyd = r.get("hydraulics")
     if hyd and _finite(hyd.get("q_in")) and hyd["q_in"] > 0:
         out["mass_error"], out["mass_error_kind"] = hyd["q_out"] / hyd["q_in"] - 1, "q_out/q_in - 1"
