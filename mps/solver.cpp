@@ -113,7 +113,7 @@ Solver::Solver(const Scene& scene, InitialParticles particles)
   wf_.reset(nw, capacity);
   if (scene.mps.scheme == PressureScheme::semi_implicit) {  // the Poisson nodes: fluid, then walls
     const std::size_t nodes = total_particles_ + nw;
-    for (auto* a : {&node_x_, &node_y_, &node_p_, &node_source_, &div_u_}) a->reserve(nodes);
+    for (auto* a : {&node_x_, &node_y_, &node_p_, &node_source_}) a->reserve(nodes);
     node_dirichlet_.reserve(nodes);
   }
   refresh_diagnostics();
@@ -236,18 +236,16 @@ void Solver::number_density_(const W& w) {
 // (The semi-implicit scheme has no equation of state: its pressure is its Poisson solution,
 // step 3c; here it only marks the free surface and keeps the pressures it has.)
 void Solver::pressure_() {
-  if (scene_.mps.scheme == PressureScheme::semi_implicit) {
-    const Real n0 = lattice_.n0, beta = scene_.mps.beta;
-    for_each_particle(fluid_.size(), [&](int i) { fluid_.free_surface[i] = on_free_surface(fluid_.n[i], beta, n0); });
-    for_each_particle(wall_.size(), [&](int k) { wall_.free_surface[k] = on_free_surface(wall_.n[k], beta, n0); });
-    return;
-  }
   const Real n0 = lattice_.n0, beta = scene_.mps.beta;
-  const TaitEos eos{scene_.fluid.density, scene_.mps.sound_speed, scene_.mps.gamma, n0, scene_.mps.clip_negative_pressure};
   FluidParticles& f = fluid_;
+  for_each_particle(f.size(), [&](int i) { f.free_surface[i] = on_free_surface(f.n[i], beta, n0); });
+  for_each_particle(wall_.size(), [&](int k) {
+    if (wall_.is_wall[k]) wall_.free_surface[k] = on_free_surface(wall_.n[k], beta, n0);
+  });
+  if (scene_.mps.scheme == PressureScheme::semi_implicit) return;
+  const TaitEos eos{scene_.fluid.density, scene_.mps.sound_speed, scene_.mps.gamma, n0, scene_.mps.clip_negative_pressure};
   const Real ramp = ramp_at_(clock_.t);  // buffer pressures rise with gravity
   for_each_particle(f.size(), [&](int i) {
-    f.free_surface[i] = on_free_surface(f.n[i], beta, n0);
     switch (static_cast<Role>(f.role[i])) {  // buffer particles: their boundary's hydrostatic pressure
       case Role::inflow: f.p[i] = inflow_->pressure(f.y[i], ramp); break;
       case Role::outflow: f.p[i] = outflow_->pressure(f.y[i], ramp); break;
@@ -255,9 +253,7 @@ void Solver::pressure_() {
     }
   });
   for_each_particle(wall_.size(), [&](int k) {
-    if (!wall_.is_wall[k]) return;
-    wall_.free_surface[k] = on_free_surface(wall_.n[k], beta, n0);
-    wall_.p[k] = wall_.free_surface[k] ? Real(0) : eos(wall_.n[k]);
+    if (wall_.is_wall[k]) wall_.p[k] = wall_.free_surface[k] ? Real(0) : eos(wall_.n[k]);
   });
   for_each_particle(wall_.size(), [&](int k) {
     if (!wall_.is_wall[k]) wall_.p[k] = ghost_pressure(wall_.p.data(), wall_.wall_of[k]);
@@ -277,7 +273,7 @@ void Solver::semi_implicit_pressure_(const W& w, Real dt) {
   const auto& ppe = scene_.mps.ppe;
   const Real div_scale = dim / n0;
   const bool mixed = ppe.source == PpeSource::mixed;
-  for (auto* a : {&node_x_, &node_y_, &node_p_, &node_source_, &div_u_}) a->resize(n);
+  for (auto* a : {&node_x_, &node_y_, &node_p_, &node_source_}) a->resize(n);
   node_dirichlet_.resize(n);
   const Real ramp = ramp_at_(clock_.t);
   const PpeSourceNumberDensity density_source{rho0, n0};
@@ -366,9 +362,9 @@ void Solver::pressure_gradient_(const W& w, Real dt) {
     for_each_particle(f.size(), [&](int i) {
       Real p_hat = support_min_pressure(w, f.x[i], f.y[i], f.p[i], f.x.data(), f.y.data(), f.p.data(), ff_.of(i));
       if (walls) p_hat = support_min_pressure(w, f.x[i], f.y[i], p_hat, wall_.x.data(), wall_.y.data(), wall_.p.data(), fw_.of(i));
-      Vec2 sum = pressure_gradient_koshizuka1996_sum(w, f.x[i], f.y[i], p_hat, f.x.data(), f.y.data(), f.p.data(), ff_.of(i));
+      Vec2 sum = gradient_sum(w, f.x[i], f.y[i], p_hat, f.x.data(), f.y.data(), f.p.data(), ff_.of(i));
       if (walls)
-        sum += pressure_gradient_koshizuka1996_sum(w, f.x[i], f.y[i], p_hat, wall_.x.data(), wall_.y.data(), wall_.p.data(), fw_.of(i));
+        sum += gradient_sum(w, f.x[i], f.y[i], p_hat, wall_.x.data(), wall_.y.data(), wall_.p.data(), fw_.of(i));
       f.ax_pressure[i] = scale * sum.x;
       f.ay_pressure[i] = scale * sum.y;
     });

@@ -109,7 +109,7 @@ class Solver {
   NeighbourList ww_;            // wall->wall (fixed): the semi-implicit scheme's wall rows
   // the semi-implicit scheme: the Poisson equation on fluid + wall nodes (fluid first), reused
   PressurePoisson ppe_;
-  std::vector<Real> node_x_, node_y_, node_p_, node_source_, div_u_;
+  std::vector<Real> node_x_, node_y_, node_p_, node_source_;
   std::vector<std::uint8_t> node_dirichlet_;
   std::optional<std::string> ppe_failure_;
   StepStatistics stats_;

@@ -36,7 +36,6 @@ class Inflow {
   Inflow(Real x_in, Real width, Real DL, Real q, Real initial_level, Real rho_g);
   Real level() const { return s_.level; }
   Real section_x() const { return x_in_; }
-  Real width() const { return width_; }
   Real velocity() const;
   /// Pressure of a buffer particle at height y; `ramp` is the gravity ramp's fraction (0..1).
   Real pressure(Real y, Real ramp) const { return y < s_.level ? ramp * rho_g_ * (s_.level - y) : Real(0); }

@@ -6,11 +6,13 @@
 //
 // Subtracting the smallest pressure of the support makes every pair term repulsive (p_j - p^_i
 // >= 0), which keeps particles apart; the gradient of a constant field is zero.
-// The sums are over one neighbour set each; the caller takes the minimum over all its sets
-// first, then sums, and scales the total by d/n0.
+// The sum is the MPS gradient of gradient.hpp with p^_i in the place of phi_i: the caller takes
+// the minimum over all its neighbour sets first (support_min_pressure), then sums gradient_sum
+// over them with phi_i = p^_i, and scales the total by d/n0.
 #include <algorithm>
 #include <span>
 
+#include "mps/operators/gradient.hpp"
 #include "mps/types.hpp"
 
 namespace mps {
@@ -24,20 +26,6 @@ Real support_min_pressure(const W& w, Real xi, Real yi, Real p_hat, const Real* 
     if (w.of_r2(dx * dx + dy * dy) > 0) p_hat = std::min(p_hat, p[j]);
   }
   return p_hat;
-}
-
-template <class W>
-Vec2 pressure_gradient_koshizuka1996_sum(const W& w, Real xi, Real yi, Real p_hat, const Real* xj, const Real* yj,
-                                         const Real* p, std::span<const int> js) {
-  Vec2 g;
-  for (const int j : js) {
-    const Real dx = xj[j] - xi, dy = yj[j] - yi;
-    const Real r2 = dx * dx + dy * dy;
-    const Real f = (p[j] - p_hat) * w.of_r2(r2) / r2;
-    g.x += f * dx;
-    g.y += f * dy;
-  }
-  return g;
 }
 
 }  // namespace mps
