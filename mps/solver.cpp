@@ -54,6 +54,7 @@ Solver::Solver(const Scene& scene, InitialParticles particles)
   const int capacity = lattice_neighbour_count(radius, scene.mps.DL) + 32;
   fluid_grid_.reset(grid_bounds(scene), radius);
   wall_grid_.reset(grid_bounds(scene), radius);
+  for (const Box& w : scene.particle_walls) solids_.push_back(lattice_box(w, scene.mps.DL));
 
   // Walls do not move: bin them once and keep them in cell order.
   const int nw = wall_.size();
@@ -401,6 +402,7 @@ void Solver::pressure_gradient_(const W& w, Real dt) {
 void Solver::collisions_(Real dt) {
   FluidParticles& f = fluid_;
   const CollisionKoshizuka1998 model{scene_.mps.collision.distance_over_DL * scene_.mps.DL, scene_.mps.collision.restitution};
+  const SolidSurfaceContact surface{solids_, scene_.mps.collision.restitution};
   const bool walls = wall_.size() > 0;
   du_.resize(f.size());
   dv_.resize(f.size());
@@ -408,6 +410,7 @@ void Solver::collisions_(Real dt) {
     const Vec2 u_i{f.u[i], f.v[i]};
     Vec2 du = model.velocity_change(f.x[i], f.y[i], u_i, f.x.data(), f.y.data(), f.u.data(), f.v.data(), ff_.of(i));
     if (walls) du += model.velocity_change(f.x[i], f.y[i], u_i, wall_.x.data(), wall_.y.data(), nullptr, nullptr, fw_.of(i));
+    if (walls) du += surface.velocity_change(f.x[i], f.y[i], u_i + du);
     du_[i] = du.x;
     dv_[i] = du.y;
   });

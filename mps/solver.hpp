@@ -120,6 +120,7 @@ class Solver {
   std::vector<std::int32_t> scratch_i_;
   std::vector<std::uint8_t> scratch_u8_;
   std::vector<Real> du_, dv_;  // collision velocity changes
+  std::vector<Box> solids_;    // the solids' surfaces as the wall particles represent them (collisions)
   StoragePool pool_;
   std::optional<Inflow> inflow_;
   std::optional<Outflow> outflow_;

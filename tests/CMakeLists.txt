@@ -19,6 +19,7 @@ add_executable(unit_tests
   test_mls.cpp
   test_pressure_poisson.cpp
   test_outflow.cpp
+  test_collision.cpp
 )
 target_link_libraries(unit_tests PRIVATE mps compare_lib GTest::gtest GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE WEIRLAB_TEST_TMP="${CMAKE_BINARY_DIR}/test_tmp")

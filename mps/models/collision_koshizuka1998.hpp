@@ -10,6 +10,17 @@
 // with e_ij = (r_j - r_i)/|r_j - r_i|. Fluid pairs exchange equal and opposite impulses, so
 // momentum is conserved. It keeps films of free-surface particles (p = 0) from sinking through
 // a wall, where the pressure gradient has nothing to push them back with.
+//
+// The same law with the wall's surface (SolidSurfaceContact): wall particles DL apart leave a
+// gap of half-width DL/2 between them, as wide as alpha DL = 0.5 DL, and a lone particle with
+// p = 0 that settles into it under gravity meets no wall particle and sinks through. A fluid
+// particle that is past the face of a solid (inside the rectangle the wall particles represent)
+// and moving further in has its normal velocity reversed:
+//
+//   du_i = -(1 + e) min(0, u_i . n) n      (n: outward normal of the nearest exposed face)
+//
+// Inside the flow, the wall pressure keeps particles DL/2 off the face and this never acts.
+#include <algorithm>
 #include <cmath>
 #include <span>
 
@@ -39,6 +50,33 @@ struct CollisionKoshizuka1998 {
       du.y -= share * approach * ey;
     }
     return du;
+  }
+};
+
+struct SolidSurfaceContact {
+  std::span<const Box> solids;  // the solids as the wall particles represent them (geometry.hpp, lattice_box)
+  Real restitution;         // e
+
+  /// Velocity change of a fluid particle at (x, y) moving with u: zero unless it is inside a solid.
+  Vec2 velocity_change(Real x, Real y, Vec2 u) const {
+    for (std::size_t b = 0; b < solids.size(); ++b) {
+      const Box& s = solids[b];
+      if (!s.strictly_contains(x, y)) continue;
+      // The faces by depth of penetration; the nearest one whose outside is not another solid.
+      struct Face { Real depth; Vec2 n; };
+      Face faces[4] = {{x - s.min.x, {-1, 0}}, {s.max.x - x, {1, 0}}, {y - s.min.y, {0, -1}}, {s.max.y - y, {0, 1}}};
+      std::sort(std::begin(faces), std::end(faces), [](const Face& a, const Face& c) { return a.depth < c.depth; });
+      for (const Face& f : faces) {
+        const Real xo = x + (f.depth * 1.001 + 1e-12) * f.n.x, yo = y + (f.depth * 1.001 + 1e-12) * f.n.y;
+        bool exposed = true;
+        for (std::size_t o = 0; o < solids.size() && exposed; ++o) exposed = o == b || !solids[o].strictly_contains(xo, yo);
+        if (!exposed) continue;
+        const Real un = u.x * f.n.x + u.y * f.n.y;
+        if (un >= 0) return {};
+        return {-(1 + restitution) * un * f.n.x, -(1 + restitution) * un * f.n.y};
+      }
+    }
+    return {};
   }
 };
 
