@@ -409,8 +409,10 @@ void Solver::collisions_(Real dt) {
   for_each_particle(f.size(), [&](int i) {
     const Vec2 u_i{f.u[i], f.v[i]};
     Vec2 du = model.velocity_change(f.x[i], f.y[i], u_i, f.x.data(), f.y.data(), f.u.data(), f.v.data(), ff_.of(i));
-    if (walls) du += model.velocity_change(f.x[i], f.y[i], u_i, wall_.x.data(), wall_.y.data(), nullptr, nullptr, fw_.of(i));
-    if (walls) du += surface.velocity_change(f.x[i], f.y[i], u_i + du);
+    if (walls) {
+      du += model.velocity_change(f.x[i], f.y[i], u_i, wall_.x.data(), wall_.y.data(), nullptr, nullptr, fw_.of(i));
+      du += surface.velocity_change(f.x[i], f.y[i], u_i + du);
+    }
     du_[i] = du.x;
     dv_[i] = du.y;
   });
