@@ -360,6 +360,9 @@ Scene parse_scene(const json& j, const std::string& file) {
     s.mps.weight = w == "cubic_spiky" ? WeightKind::cubic_spiky : WeightKind::koshizuka_oka_1996;
     s.mps.re_over_DL = m.number("re_over_DL", Range{1.5, 8}, "", 3.5);
     s.mps.beta = m.number("free_surface_beta", Range{0.5, 1, false, true}, "", 0.97);
+    s.mps.lattice = m.choice("lattice", {"square", "hexagonal"}, "square") == "square" ? LatticeKind::square : LatticeKind::hexagonal;
+    if (s.channel && s.mps.lattice == LatticeKind::hexagonal)
+      m.fail(m.full("lattice"), "\"square\" in a scene with a channel (the inflow, outflow and storage pool move square columns of particles), got \"hexagonal\"");
     // The pressure scheme: weakly compressible (the Tait equation of state, the default) or
     // semi-implicit (a pressure Poisson equation); each asks for its own block and refuses the other's.
     std::optional<Reader> pr = m.optional_object("pressure");
@@ -368,8 +371,9 @@ Scene parse_scene(const json& j, const std::string& file) {
     s.mps.scheme = scheme == "semi_implicit" ? PressureScheme::semi_implicit : PressureScheme::weakly_compressible;
     if (s.mps.scheme == PressureScheme::weakly_compressible) {
       if (pr) {
-        for (const char* k : {"source", "relaxation", "tolerance", "max_iterations", "clip_negative", "surface_pressure"})
+        for (const char* k : {"source", "relaxation", "tolerance", "max_iterations", "clip_negative"})
           if (pr->has(k)) pr->fail(pr->full(k), "no key: it belongs to mps.pressure.scheme = \"semi_implicit\" (the weakly compressible scheme has no Poisson equation)");
+        s.mps.wc_surface_at_edge = pr->choice("surface_pressure", {"edge", "particle"}, "particle") == "edge";
         pr->finish();
       }
       Reader e = m.object("equation_of_state");

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "mps/lattice.hpp"
 #include "mps/types.hpp"
 
 namespace mps {
@@ -146,6 +147,13 @@ struct Scene {
     WeightKind weight = WeightKind::cubic_spiky;
     Real re_over_DL = 3.5;        // re = re_over_DL * DL
     Real beta = 0.97;             // free surface where n* <= beta n0
+    /// The start lattice of fluid, wall and ghost particles (lattice.hpp): square, or hexagonal
+    /// (the packing Toyota's gradient holds at rest; closed tanks only).
+    LatticeKind lattice = LatticeKind::square;
+    /// The weakly compressible scheme's free-surface pressure (models/free_surface_pressure.hpp):
+    /// p = 0 on the surface particle (Xiao & Jin 2016, the default), or p = 0 at the water's edge
+    /// DL/2 out (`edge`), which also bounds every other particle's pressure from below by rho0 |g| DL/2.
+    bool wc_surface_at_edge = false;
     /// How pressure follows from the particles: the Tait equation of state (weakly compressible,
     /// `equation_of_state`) or a pressure Poisson equation (semi-implicit, `pressure`).
     PressureScheme scheme = PressureScheme::weakly_compressible;
@@ -187,6 +195,7 @@ struct Scene {
   nlohmann::json effective;  // the scene as run (with command-line overrides)
 
   Real re() const { return mps.re_over_DL * mps.DL; }
+  StartLattice start_lattice() const { return {mps.lattice, mps.DL}; }
   int ghost_layers() const;  // layers behind the wall layer that fill the kernel support
   Real fluid_height() const; // H for the velocity estimate sqrt(2 g H)
 };

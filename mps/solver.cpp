@@ -48,13 +48,16 @@ Box grid_bounds(const Scene& s) {
 Solver::Solver(const Scene& scene, InitialParticles particles)
     : scene_(scene), weight_(make_weight(scene)), re_(scene.re()), skin_(skin_over_DL(scene) * scene.mps.DL),
       fluid_(std::move(particles.fluid)), wall_(std::move(particles.wall)) {
-  std::visit([&](const auto& w) { lattice_ = lattice_constants(w, scene.mps.DL); }, weight_);
+  std::visit([&](const auto& w) { lattice_ = lattice_constants(w, scene.start_lattice()); }, weight_);
   const Real radius = re_ + skin_;
   // room for the lattice neighbours plus 32: n/n0 = 1.3 (the health bound) packs about 1.3 times as many
   const int capacity = lattice_neighbour_count(radius, scene.mps.DL) + 32;
   fluid_grid_.reset(grid_bounds(scene), radius);
   wall_grid_.reset(grid_bounds(scene), radius);
-  for (const Box& w : scene.particle_walls) solids_.push_back(lattice_box(w, scene.mps.DL));
+  // the solids as the wall particles represent them: the square lattice's mid-lines next to each
+  // face; the hexagonal lattice's zigzag columns straddle the face itself
+  for (const Box& w : scene.particle_walls)
+    solids_.push_back(scene.mps.lattice == LatticeKind::square ? lattice_box(w, scene.mps.DL) : w);
 
   // Walls do not move: bin them once and keep them in cell order.
   const int nw = wall_.size();
@@ -238,7 +241,8 @@ void Solver::number_density_(const W& w) {
 // 3b. Free surface (n* <= beta n0: p = 0), Tait pressure elsewhere; ghosts take their wall's.
 // (The semi-implicit scheme has no equation of state: its pressure is its Poisson solution,
 // step 3c; here it only marks the free surface and keeps the pressures it has.)
-void Solver::pressure_() {
+template <class W>
+void Solver::pressure_(const W& w) {
   const Real n0 = lattice_.n0, beta = scene_.mps.beta;
   FluidParticles& f = fluid_;
   for_each_particle(f.size(), [&](int i) { f.free_surface[i] = on_free_surface(f.n[i], beta, n0); });
@@ -248,11 +252,21 @@ void Solver::pressure_() {
   if (scene_.mps.scheme == PressureScheme::semi_implicit) return;
   const TaitEos eos{scene_.fluid.density, scene_.mps.sound_speed, scene_.mps.gamma, n0, scene_.mps.clip_negative_pressure};
   const Real ramp = ramp_at_(clock_.t);  // buffer pressures rise with gravity
+  const bool edge = scene_.mps.wc_surface_at_edge;
+  const Vec2 g = gravity_at_(clock_.t);
+  const Real rho0 = scene_.fluid.density, p_edge = rho0 * std::hypot(g.x, g.y) * Real(0.5) * scene_.mps.DL;
   for_each_particle(f.size(), [&](int i) {
     switch (static_cast<Role>(f.role[i])) {  // buffer particles: their boundary's hydrostatic pressure
       case Role::inflow: f.p[i] = inflow_->pressure(f.y[i], ramp); break;
       case Role::outflow: f.p[i] = outflow_->pressure(f.y[i], ramp); break;
-      default: f.p[i] = f.free_surface[i] ? Real(0) : eos(f.n[i]);
+      default:
+        if (!edge) f.p[i] = f.free_surface[i] ? Real(0) : eos(f.n[i]);  // Xiao & Jin (2016)
+        else if (!f.free_surface[i]) f.p[i] = std::max(eos(f.n[i]), p_edge);  // no particle above the edge
+        else {  // p = 0 at the water's edge DL/2 out
+          Vec2 in = inward_sum(w, f.x[i], f.y[i], f.x.data(), f.y.data(), ff_.of(i));
+          if (wall_.size() > 0) in += inward_sum(w, f.x[i], f.y[i], wall_.x.data(), wall_.y.data(), fw_.of(i));
+          f.p[i] = free_surface_pressure(in, g, rho0, scene_.mps.DL);
+        }
     }
   });
   for_each_particle(wall_.size(), [&](int k) {
@@ -472,7 +486,7 @@ void Solver::step_(const W& w) {
   find_neighbours_();            // 1
   explicit_forces_(w, dt);       // 2
   number_density_(w);            // 3
-  pressure_();
+  pressure_(w);
   if (scene_.mps.scheme == PressureScheme::semi_implicit) semi_implicit_pressure_(w, dt);
   pressure_gradient_(w, dt);     // 4
   if (scene_.mps.collision.enabled) collisions_(dt);
@@ -520,8 +534,7 @@ std::optional<HealthFailure> Solver::step() {
 
 void Solver::refresh_diagnostics() {
   find_neighbours_();
-  std::visit([&](const auto& w) { number_density_(w); }, weight_);
-  pressure_();
+  std::visit([&](const auto& w) { number_density_(w); pressure_(w); }, weight_);
 }
 
 }  // namespace mps

@@ -92,6 +92,8 @@ TEST(SolidSurface, LoneParticleRestsOnTheBedBetweenTwoWallParticles) {
   j["geometry"]["fluid"] = {{{"min", {0.0455, 0.0005}}, {"max", {0.0495, 0.0045}}}};
   j.erase("settling");
   j["gravity_ramp_time"] = 0.0;
+  j["mps"]["lattice"] = "square";  // the gap between two wall particles of the square lattice, with p = 0
+  j["mps"].erase("pressure");
   const Scene scene = parse_scene(j, "lone_particle.json");
   InitialParticles init = build_particles(scene);
   ASSERT_EQ(init.fluid.size(), 1);

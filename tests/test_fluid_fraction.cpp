@@ -26,7 +26,7 @@ class FluidFractionOnABlock : public ::testing::Test {
  protected:
   Scene scene = parse_scene(nlohmann::json::parse(tank_json), "block.json");
   InitialParticles p = build_particles(scene);
-  FluidFraction F{p.fluid, p.wall, scene.mps.DL, scene.re()};
+  FluidFraction F{p.fluid, p.wall, scene.start_lattice(), scene.re()};
   double DL = scene.mps.DL;
 };
 

@@ -21,6 +21,7 @@ void write_run_record(const std::string& path, const Solver& solver, int threads
   j["resolution"] = s.mps.DL;
   j["resolution_kind"] = "particle spacing DL (m)";
   j["weight_function"] = s.mps.weight == WeightKind::cubic_spiky ? "cubic_spiky" : "koshizuka_oka_1996";
+  j["lattice"] = s.mps.lattice == LatticeKind::square ? "square" : "hexagonal";
   j["re"] = solver.re();
   j["n0"] = solver.lattice().n0;
   j["lambda"] = solver.lattice().lambda;
@@ -52,6 +53,8 @@ void write_run_record(const std::string& path, const Solver& solver, int threads
   }
   const StepStatistics& stat = solver.statistics();
   j["pressure_scheme"] = s.mps.scheme == PressureScheme::semi_implicit ? "semi_implicit" : "weakly_compressible";
+  const bool edge = s.mps.scheme == PressureScheme::semi_implicit ? s.mps.ppe.surface_at_edge : s.mps.wc_surface_at_edge;
+  j["surface_pressure"] = edge ? "edge" : "particle";
   j["time_step"] = {{"min", stat.dt_min},
                     {"max", stat.dt_max},
                     {"mean", solver.clock().step > 0 ? solver.clock().t / solver.clock().step : 0.0},

@@ -20,8 +20,8 @@ Box bounds_of(const std::vector<Real>& x, const std::vector<Real>& y) {
 
 }  // namespace
 
-FluidFraction::FluidFraction(const FluidParticles& fluid, const WallParticles& wall, Real DL, Real re)
-    : fluid_(fluid), wall_(wall), DL_(DL), w_{re} {
+FluidFraction::FluidFraction(const FluidParticles& fluid, const WallParticles& wall, const StartLattice& lattice, Real re)
+    : fluid_(fluid), wall_(wall), lattice_(lattice), DL_(lattice.DL), w_{re} {
   // Points outside a grid fall into its border cells, whose 3x3 neighbourhood still covers every
   // particle within re of them, so queries anywhere are exact.
   fluid_grid_.reset(bounds_of(fluid.x, fluid.y), re);
@@ -44,14 +44,11 @@ Real FluidFraction::kernel_sum_(const CellGrid& grid, const Real* x, const Real*
 }
 
 Real FluidFraction::lattice_sum_(Vec2 P) const {
-  const int K = static_cast<int>(std::ceil(w_.re / DL_)) + 1;
-  const int ci = static_cast<int>(std::floor(P.x / DL_)), cj = static_cast<int>(std::floor(P.y / DL_));
   Real n = 0;
-  for (int j = cj - K; j <= cj + K; ++j)
-    for (int i = ci - K; i <= ci + K; ++i) {
-      const Real dx = (i + 0.5) * DL_ - P.x, dy = (j + 0.5) * DL_ - P.y;
-      n += w_.of_r2(dx * dx + dy * dy);
-    }
+  lattice_.for_each_point_near(P, w_.re + DL_, [&](Vec2 q, int, int) {
+    const Real dx = q.x - P.x, dy = q.y - P.y;
+    n += w_.of_r2(dx * dx + dy * dy);
+  });
   return n;
 }
 

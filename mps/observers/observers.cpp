@@ -35,7 +35,7 @@ std::vector<Real> Observers::sample(const Solver& solver) const {
   std::vector<Real> row{solver.clock().t};
   const bool upstream = scene_.inflow && scene_.sampling;
   std::optional<FluidFraction> F;
-  if (o.surge_front || o.column_height || upstream) F.emplace(f, solver.wall(), DL, solver.re());
+  if (o.surge_front || o.column_height || upstream) F.emplace(f, solver.wall(), solver.scene().start_lattice(), solver.re());
   if (o.surge_front || o.column_height) {
     if (o.surge_front) row.push_back(F->surface_on_segment(o.surge_front->wet, o.surge_front->dry).x);
     if (o.column_height) row.push_back(F->surface_on_segment(o.column_height->wet, o.column_height->dry).y);

@@ -26,7 +26,7 @@ void ChannelSampler::sample(const Solver& solver) {
   if (!active_) return;
   const auto& sa = *scene_.sampling;
   const Real DL = scene_.mps.DL, t = solver.clock().t, top = scene_.domain.max.y;
-  const FluidFraction F(solver.fluid(), solver.wall(), DL, solver.re());
+  const FluidFraction F(solver.fluid(), solver.wall(), solver.scene().start_lattice(), solver.re());
   if (sa.stations) {
     const int n = static_cast<int>(std::lround((sa.stations_to - sa.stations_from) / sa.stations_spacing)) + 1;
     for (int k = 0; k < n; ++k) {
