@@ -6,6 +6,8 @@ cases), read from what the run wrote:
   dt_mean, dt_min the time step: time reached / steps, and (mps) the smallest taken
   max_speed       the largest water speed: mps, every particle snapshot (and the probes' max_speed
                   when the scene writes it); foam, cells with alpha.water > 0.5 in the last time
+  max_speed_at_rest  still water: the same from 0.4 s after the settling drag stops (the window
+                  of the still-water check, tests/test_hydrostatic.cpp) to the end
   mass_error      open channels: q_out / q_in - 1 over the averaging window (run.json
                   hydraulics); closed mps tanks: the mean n/n0 - 1 of the fluid particles not on
                   the free surface in the last snapshot (particle masses are fixed, so this is
@@ -71,18 +73,25 @@ def _mps(d, r, still_water_level):
     beta = scene.get("mps", {}).get("free_surface_beta", 0.97)
     g = math.hypot(*scene.get("gravity", [0.0, -9.81]))
     rho = scene.get("fluid", {}).get("density", 1000.0)
-    speed, last = None, None
-    for _, s in _snapshots(d):
+    at_rest = scene.get("settling", {}).get("until", 0.0) + 0.4 if still_water_level else None
+    speed, rest, last = None, None, None
+    for t, s in _snapshots(d):
         fluid = s["kind"] == 0
         if fluid.any():
             v = float(((s["u"][fluid] ** 2 + s["v"][fluid] ** 2) ** 0.5).max())
             speed = v if speed is None else max(speed, v)
+            if at_rest is not None and t >= at_rest:
+                rest = v if rest is None else max(rest, v)
         last = s
     probes = _probes(d)
     if probes and "max_speed" in probes[0]:
         v = max(float(p["max_speed"]) for p in probes)
         speed = v if speed is None else max(speed, v)
+        late = [float(p["max_speed"]) for p in probes if at_rest is not None and float(p["t"]) >= at_rest]
+        if late:
+            rest = max(late) if rest is None else max(rest, max(late))
     out["max_speed"] = speed
+    out["max_speed_at_rest"] = rest
     p_cols = [k for k in (probes[0].keys() if probes else []) if re.fullmatch(r"p\d+", k)]
     peaks = [float(p[k]) for p in probes for k in p_cols if math.isfinite(float(p[k]))]  # NaN: no water at the probe
     if peaks:
@@ -154,7 +163,7 @@ def _foam(d, r):
 
 def measures(d, r, method, still_water_level):
     """The stability measures of the run in d whose run.json is r (None for what does not apply)."""
-    out = {k: None for k in ("scheme", "failed_time", "dt_mean", "dt_min", "max_speed", "mass_error", "mass_error_kind",
+    out = {k: None for k in ("scheme", "failed_time", "dt_mean", "dt_min", "max_speed", "max_speed_at_rest", "mass_error", "mass_error_kind",
                              "pressure_noise", "peak_pressure", "peak_pressure_10ms")}
     if not r or r.get("status") in (None, "not run"):
         return out
@@ -182,6 +191,8 @@ def markdown_table(name, rows):
         mass = "" if r["mass_error"] is None else "%.2e (%s)" % (r["mass_error"], r["mass_error_kind"])
         dt = _g(r["dt_mean"]) + ("" if r["dt_min"] is None else " (%s)" % _g(r["dt_min"]))
         lines.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
-            r["id"], _g(r["scheme"]), _g(r["resolution"], "%g"), status, mass, _g(r["max_speed"]), _g(r["pressure_noise"]),
+            r["id"], _g(r["scheme"]), _g(r["resolution"], "%g"), status, mass,
+            _g(r["max_speed"]) + ("" if r.get("max_speed_at_rest") is None else " (%s at rest)" % _g(r["max_speed_at_rest"])),
+            _g(r["pressure_noise"]),
             "" if r["peak_pressure"] is None else "%.0f, %s" % (r["peak_pressure"], _g(r["peak_pressure_10ms"], "%.0f")), dt, _g(r["wall_seconds"], "%.1f")))
     return "\n".join(lines) + "\n"
