@@ -77,6 +77,12 @@ TEST(Restart, ContinuedRunMatchesUninterrupted) {
   expect_restart_matches(test::source_path("scenes/dam_break.json"), "restart");
 }
 
+// The hexagonal lattice and the edge surface pressure (the still-water tank): the checkpoint
+// carries the particles, the lattice constants come back from the scene.
+TEST(Restart, HexagonalTankMatchesUninterrupted) {
+  expect_restart_matches(test::source_path("scenes/hydrostatic.json"), "restart_hexagonal");
+}
+
 // The semi-implicit scheme's Poisson solve starts from the last pressures, which the checkpoint
 // keeps (fluid and wall particles): the continued run is the same to the bit.
 TEST(Restart, SemiImplicitContinuedRunMatchesUninterrupted) {
