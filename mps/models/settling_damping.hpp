@@ -4,8 +4,9 @@
 //
 //   u <- u exp(-dt / tau)            for t < t_end
 //
-// so the particles leave the square start lattice for an arrangement the scheme holds at rest.
-// After t_end the flow evolves undamped: what is measured then is the scheme's own equilibrium.
+// which takes out the start-up transient (the gravity ramp's compression, which nothing else
+// damps in water of nu = 1e-6). After t_end the flow evolves undamped: what is measured then is
+// the scheme's own equilibrium (on a square start lattice there is none at rest: lattice.hpp).
 #include <cmath>
 
 #include "mps/types.hpp"
