@@ -13,31 +13,25 @@ template <class W>
 LatticeConstants lattice_constants(const W& w, const StartLattice& lattice) {
   Real sum_w = 0, sum_r2w = 0;
   int count = 0;
-  if (lattice.kind == LatticeKind::square) {  // summed in this order since the first runs: the same n0 to the last bit
-    const Real DL = lattice.DL;
-    const int K = static_cast<int>(std::ceil(w.re / DL)) + 1;
-    for (int i = -K; i <= K; ++i)
-      for (int j = -K; j <= K; ++j) {
-        if (i == 0 && j == 0) continue;
-        const Real r2 = (Real(i) * i + Real(j) * j) * DL * DL;
-        const Real w_ij = w.of_r2(r2);
-        if (w_ij <= 0) continue;
-        sum_w += w_ij;
-        sum_r2w += r2 * w_ij;
-        ++count;
-      }
-    return {sum_w, sum_r2w / sum_w, count};
-  }
-  const Vec2 c = lattice.point(0, 0);
-  lattice.for_each_point_near(c, w.re + lattice.DL, [&](Vec2 q, int i, int j) {
-    if (i == 0 && j == 0) return;
-    const Real dx = q.x - c.x, dy = q.y - c.y, r2 = dx * dx + dy * dy;
+  auto add = [&](Real r2) {
     const Real w_ij = w.of_r2(r2);
     if (w_ij <= 0) return;
     sum_w += w_ij;
     sum_r2w += r2 * w_ij;
     ++count;
-  });
+  };
+  if (lattice.kind == LatticeKind::square) {  // summed in this order since the first runs: the same n0 to the last bit
+    const Real DL = lattice.DL;
+    const int K = static_cast<int>(std::ceil(w.re / DL)) + 1;
+    for (int i = -K; i <= K; ++i)
+      for (int j = -K; j <= K; ++j)
+        if (i != 0 || j != 0) add((Real(i) * i + Real(j) * j) * DL * DL);
+  } else {
+    const Vec2 c = lattice.point(0, 0);
+    lattice.for_each_point_near(c, w.re + lattice.DL, [&](Vec2 q, int i, int j) {
+      if (i != 0 || j != 0) add((q.x - c.x) * (q.x - c.x) + (q.y - c.y) * (q.y - c.y));
+    });
+  }
   return {sum_w, sum_r2w / sum_w, count};
 }
 

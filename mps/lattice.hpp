@@ -47,7 +47,8 @@ struct StartLattice {
   std::pair<int, int> columns(int j, Real lo, Real hi) const {
     return {int(std::ceil(lo / dx() - shift(j) - 1e-9)), int(std::floor(hi / dx() - shift(j) + 1e-9))};
   }
-  /// sum of f(r_ij - P) over the lattice points within `radius` of P
+  /// f(r_ij, i, j) for the lattice points in the square of half-side `radius` around P (the
+  /// caller weighs them by distance)
   template <class F>
   void for_each_point_near(Vec2 P, Real radius, F&& f) const {
     const auto [j0, j1] = rows(P.y - radius, P.y + radius);

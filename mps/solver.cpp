@@ -238,6 +238,16 @@ void Solver::number_density_(const W& w) {
   });
 }
 
+// The pressure of free-surface particle i with p = 0 on the water's edge DL/2 beyond it
+// (models/free_surface_pressure.hpp), its normal from its fluid and wall neighbours.
+template <class W>
+Real Solver::edge_pressure_(const W& w, int i, Vec2 g) const {
+  const FluidParticles& f = fluid_;
+  Vec2 in = inward_sum(w, f.x[i], f.y[i], f.x.data(), f.y.data(), ff_.of(i));
+  if (wall_.size() > 0) in += inward_sum(w, f.x[i], f.y[i], wall_.x.data(), wall_.y.data(), fw_.of(i));
+  return free_surface_pressure(in, g, scene_.fluid.density, scene_.mps.DL);
+}
+
 // 3b. Free surface (n* <= beta n0: p = 0), Tait pressure elsewhere; ghosts take their wall's.
 // (The semi-implicit scheme has no equation of state: its pressure is its Poisson solution,
 // step 3c; here it only marks the free surface and keeps the pressures it has.)
@@ -263,9 +273,7 @@ void Solver::pressure_(const W& w) {
         if (!edge) f.p[i] = f.free_surface[i] ? Real(0) : eos(f.n[i]);  // Xiao & Jin (2016)
         else if (!f.free_surface[i]) f.p[i] = std::max(eos(f.n[i]), p_edge);  // no particle above the edge
         else {  // p = 0 at the water's edge DL/2 out
-          Vec2 in = inward_sum(w, f.x[i], f.y[i], f.x.data(), f.y.data(), ff_.of(i));
-          if (wall_.size() > 0) in += inward_sum(w, f.x[i], f.y[i], wall_.x.data(), wall_.y.data(), fw_.of(i));
-          f.p[i] = free_surface_pressure(in, g, rho0, scene_.mps.DL);
+          f.p[i] = edge_pressure_(w, i, g);
         }
     }
   });
@@ -323,9 +331,7 @@ void Solver::semi_implicit_pressure_(const W& w, Real dt) {
         if (!f.free_surface[i]) node_p_[i] = f.p[i];
         else if (!ppe.surface_at_edge) node_p_[i] = 0;  // Koshizuka & Oka (1996)
         else {
-          Vec2 in = inward_sum(w, f.x[i], f.y[i], f.x.data(), f.y.data(), ff_.of(i));
-          if (nw > 0) in += inward_sum(w, f.x[i], f.y[i], wall_.x.data(), wall_.y.data(), fw_.of(i));
-          node_p_[i] = free_surface_pressure(in, g, rho0, scene_.mps.DL);
+          node_p_[i] = edge_pressure_(w, i, g);
         }
     }
   });

@@ -87,6 +87,7 @@ class Solver {
   template <class W> void explicit_forces_(const W& w, Real dt);
   template <class W> void number_density_(const W& w);
   template <class W> void pressure_(const W& w);
+  template <class W> Real edge_pressure_(const W& w, int i, Vec2 g) const;
   template <class W> void semi_implicit_pressure_(const W& w, Real dt);
   template <class W> void pressure_gradient_(const W& w, Real dt);
   void collisions_(Real dt);

@@ -21,7 +21,7 @@ Box bounds_of(const std::vector<Real>& x, const std::vector<Real>& y) {
 }  // namespace
 
 FluidFraction::FluidFraction(const FluidParticles& fluid, const WallParticles& wall, const StartLattice& lattice, Real re)
-    : fluid_(fluid), wall_(wall), lattice_(lattice), DL_(lattice.DL), w_{re} {
+    : fluid_(fluid), wall_(wall), lattice_(lattice), w_{re} {
   // Points outside a grid fall into its border cells, whose 3x3 neighbourhood still covers every
   // particle within re of them, so queries anywhere are exact.
   fluid_grid_.reset(bounds_of(fluid.x, fluid.y), re);
@@ -45,7 +45,7 @@ Real FluidFraction::kernel_sum_(const CellGrid& grid, const Real* x, const Real*
 
 Real FluidFraction::lattice_sum_(Vec2 P) const {
   Real n = 0;
-  lattice_.for_each_point_near(P, w_.re + DL_, [&](Vec2 q, int, int) {
+  lattice_.for_each_point_near(P, w_.re + lattice_.DL, [&](Vec2 q, int, int) {
     const Real dx = q.x - P.x, dy = q.y - P.y;
     n += w_.of_r2(dx * dx + dy * dy);
   });
@@ -61,7 +61,7 @@ Real FluidFraction::at(Vec2 P) const {
 
 Vec2 FluidFraction::surface_on_segment(Vec2 wet, Vec2 dry) const {
   const Real length = std::hypot(dry.x - wet.x, dry.y - wet.y);
-  const int n = std::max(1, static_cast<int>(std::ceil(length / (DL_ / 4))));
+  const int n = std::max(1, static_cast<int>(std::ceil(length / (lattice_.DL / 4))));
   auto point = [&](int k) { const Real s = Real(k) / n; return Vec2{dry.x + s * (wet.x - dry.x), dry.y + s * (wet.y - dry.y)}; };
   Real f_prev = at(point(0));
   if (f_prev >= 0.5) return dry;

@@ -32,7 +32,6 @@ class FluidFraction {
   const FluidParticles& fluid_;
   const WallParticles& wall_;
   StartLattice lattice_;
-  Real DL_;
   CubicSpiky w_;
   CellGrid fluid_grid_, wall_grid_;  // cells of side re over each set (indices via order())
 };
