@@ -373,7 +373,7 @@ Scene parse_scene(const json& j, const std::string& file) {
     s.mps.scheme = scheme == "semi_implicit" ? PressureScheme::semi_implicit : PressureScheme::weakly_compressible;
     if (s.mps.scheme == PressureScheme::weakly_compressible) {
       if (pr) {
-        for (const char* k : {"source", "relaxation", "gradient", "tolerance", "max_iterations", "clip_negative"})
+        for (const char* k : {"source", "relaxation", "divergence", "gradient", "pair_term", "tolerance", "max_iterations", "clip_negative"})
           if (pr->has(k)) pr->fail(pr->full(k), "no key: it belongs to mps.pressure.scheme = \"semi_implicit\" (the weakly compressible scheme has no Poisson equation)");
         s.mps.wc_surface_at_edge = pr->choice("surface_pressure", {"edge", "particle"}, "particle") == "edge";
         pr->finish();
@@ -393,6 +393,10 @@ Scene parse_scene(const json& j, const std::string& file) {
       s.mps.ppe.relaxation = pr->number("relaxation", Range{0, 1}, "(weight of the number-density error in the mixed source)", s.mps.ppe.relaxation);
       if (s.mps.ppe.source == PpeSource::number_density && pr->has("relaxation"))
         pr->fail(pr->full("relaxation"), "no key with source = \"number_density\" (relaxation weighs the density error of the mixed source)");
+      if (s.mps.ppe.source == PpeSource::number_density && pr->has("divergence"))
+        pr->fail(pr->full("divergence"), "no key with source = \"number_density\" (the divergence is the mixed source's velocity term)");
+      s.mps.ppe.divergence = pr->choice("divergence", {"mps", "number_density_rate"}, "mps") == "mps"
+                                 ? PpeDivergence::mps : PpeDivergence::number_density_rate;
       s.mps.ppe.tolerance = pr->number("tolerance", Range{0, 1e-2, true, true}, "(relative residual of the linear solve)", s.mps.ppe.tolerance);
       const Real it = pr->number("max_iterations", Range{1, 1e6}, "(a whole number)", s.mps.ppe.max_iterations);
       if (it != std::floor(it)) pr->fail(pr->full("max_iterations"), "a whole number in [1, 1e+06], got " + fmt(it));
@@ -401,6 +405,10 @@ Scene parse_scene(const json& j, const std::string& file) {
       s.mps.ppe.surface_at_edge = pr->choice("surface_pressure", {"edge", "particle"}, "edge") == "edge";
       s.mps.ppe.gradient = pr->choice("gradient", {"toyota_2005", "koshizuka_oka_1996"}, "toyota_2005") == "toyota_2005"
                                ? PpeGradient::toyota_2005 : PpeGradient::koshizuka_oka_1996;
+      if (s.mps.ppe.gradient == PpeGradient::koshizuka_oka_1996 && pr->has("pair_term"))
+        pr->fail(pr->full("pair_term"), "no key with gradient = \"koshizuka_oka_1996\" (the pair term is the 2 p_i part of Toyota's (p_i + p_j) gradient)");
+      s.mps.ppe.pair_term_implicit = s.mps.ppe.gradient == PpeGradient::toyota_2005 &&
+                                     pr->choice("pair_term", {"implicit", "explicit"}, "implicit") == "implicit";
       pr->finish();
       // The Poisson equation holds its free-surface particles at the surface pressure: the test
       // n <= beta n0 must flag the first row alone. Below a flat surface the second row has

@@ -26,6 +26,9 @@ enum class PpeSource { number_density, mixed };
 /// The semi-implicit scheme's pressure gradient: Toyota's symmetric (p_i + p_j) form, the one
 /// the weakly compressible scheme uses, or Koshizuka & Oka's (p_j - p^_i).
 enum class PpeGradient { toyota_2005, koshizuka_oka_1996 };
+/// The velocity divergence in the mixed source: from the rate of change of the number density,
+/// -(1/n0) Dn/Dt (Khayyer & Gotoh 2009), or the MPS divergence operator (Tanaka & Masunaga 2010).
+enum class PpeDivergence { number_density_rate, mps };
 enum class FoamTurbulence { laminar, kOmegaSST };
 
 struct Scene {
@@ -168,6 +171,10 @@ struct Scene {
       PpeSource source = PpeSource::mixed;
       Real relaxation = 0.05;     // gamma of the mixed source: weight of the number-density error
       PpeGradient gradient = PpeGradient::toyota_2005;
+      PpeDivergence divergence = PpeDivergence::mps;
+      /// Toyota's gradient only: the divergence of its 2 p_i sum r_ij w_ij/r^2 part in the Poisson
+      /// matrix (`implicit`, operators/pressure_pair_divergence.hpp) or left to the next step.
+      bool pair_term_implicit = true;
       Real tolerance = 1e-8;      // relative residual |b - A p| / |b| of the linear solve
       int max_iterations = 2000;  // a solve that needs more stops the run as diverged
       /// The Dirichlet value on free-surface particles (models/free_surface_pressure.hpp): p = 0

@@ -19,8 +19,10 @@
 #include "mps/models/viscosity_laminar.hpp"
 #include "mps/operators/divergence.hpp"
 #include "mps/operators/number_density.hpp"
+#include "mps/operators/number_density_rate.hpp"
 #include "mps/operators/pressure_gradient_koshizuka1996.hpp"
 #include "mps/operators/pressure_gradient_toyota2005.hpp"
+#include "mps/operators/pressure_pair_divergence.hpp"
 
 namespace mps {
 namespace {
@@ -289,9 +291,19 @@ void Solver::pressure_(const W& w) {
 //     (models/ppe_source.hpp, operators/pressure_poisson.hpp). Dirichlet nodes: the free surface
 //     (p = 0) and the open boundaries' buffers (their hydrostatic pressure) but for the inflow
 //     buffer's two columns next to the section (below); ghosts are not nodes
-//     and take their wall's pressure afterwards. Walls are at rest: u = 0 in <div u*>.
+//     and take their wall's pressure afterwards. Walls are at rest: u = 0 in <div u*>. The
+//     divergence is -(1/n0) Dn*/Dt (number_density_rate.hpp) or the MPS operator; with Toyota's
+//     gradient the divergence of its pair term joins the matrix (pressure_pair_divergence.hpp).
 template <class W>
 void Solver::semi_implicit_pressure_(const W& w, Real dt) {
+  if (scene_.mps.ppe.divergence == PpeDivergence::number_density_rate)
+    semi_implicit_pressure_(w, dt, NumberDensityRateWeight{lattice_.n0});
+  else
+    semi_implicit_pressure_(w, dt, MpsDivergenceWeight{dim / lattice_.n0});
+}
+
+template <class W, class G>
+void Solver::semi_implicit_pressure_(const W& w, Real dt, const G& g_div) {
   FluidParticles& f = fluid_;
   const int nf = f.size(), nw = wall_.size(), n = nf + nw;
   const Real n0 = lattice_.n0, rho0 = scene_.fluid.density;
@@ -311,13 +323,19 @@ void Solver::semi_implicit_pressure_(const W& w, Real dt) {
   // (they lack the upstream half of their support and are flagged free surface anyway). The
   // outflow buffer holds its hydrostatic pressure: it is the tailwater's pressure condition.
   const Real inflow_unknown_from = inflow_ ? inflow_->section_x() - 2 * scene_.mps.DL : Real(0);
+  const bool rate = ppe.divergence == PpeDivergence::number_density_rate;
+  // <div u>_i over one neighbour set: -(1/n0) Dn/Dt or d/n0 sum (u_j - u_i) . r_ij w / r^2
+  auto divergence = [&](Real xi, Real yi, Vec2 u_i, const Real* xj, const Real* yj, const Real* uj, const Real* vj,
+                        std::span<const int> js) {
+    return rate ? -number_density_rate_sum(w, xi, yi, u_i, xj, yj, uj, vj, js) / n0
+                : div_scale * divergence_sum(w, xi, yi, u_i, xj, yj, uj, vj, js);
+  };
   for_each_particle(nf, [&](int i) {
     Real div = 0;
     if (mixed) {
       const Vec2 u_i{f.u[i], f.v[i]};
-      div = divergence_sum(w, f.x[i], f.y[i], u_i, f.x.data(), f.y.data(), f.u.data(), f.v.data(), ff_.of(i));
-      if (nw > 0) div += divergence_sum(w, f.x[i], f.y[i], u_i, wall_.x.data(), wall_.y.data(), nullptr, nullptr, fw_.of(i));
-      div *= div_scale;
+      div = divergence(f.x[i], f.y[i], u_i, f.x.data(), f.y.data(), f.u.data(), f.v.data(), ff_.of(i));
+      if (nw > 0) div += divergence(f.x[i], f.y[i], u_i, wall_.x.data(), wall_.y.data(), nullptr, nullptr, fw_.of(i));
     }
     node_x_[i] = f.x[i];
     node_y_[i] = f.y[i];
@@ -336,7 +354,7 @@ void Solver::semi_implicit_pressure_(const W& w, Real dt) {
   for_each_particle(nw, [&](int k) {
     Real div = 0;
     if (mixed && wall_.is_wall[k]) {  // a wall at rest: sum over its fluid neighbours of u_j . r_ij w / r^2
-      div = div_scale * divergence_sum(w, wall_.x[k], wall_.y[k], Vec2{}, f.x.data(), f.y.data(), f.u.data(), f.v.data(), wf_.of(k));
+      div = divergence(wall_.x[k], wall_.y[k], Vec2{}, f.x.data(), f.y.data(), f.u.data(), f.v.data(), wf_.of(k));
     }
     const int i = nf + k;
     node_x_[i] = wall_.x[k];
@@ -359,8 +377,44 @@ void Solver::semi_implicit_pressure_(const W& w, Real dt) {
         if (wall_.is_wall[l]) visit(nf + l);
     }
   };
+  // The pair term of Toyota's gradient (operators/pressure_pair_divergence.hpp): S_i over the
+  // whole support at x*, G_i = sum_j g_ij; only the particles the pressure moves carry it.
+  const bool pair = ppe.gradient == PpeGradient::toyota_2005 && ppe.pair_term_implicit;
+  if (pair) {
+    pair_S_.resize(nf);
+    pair_G_.resize(nf);
+    for_each_particle(nf, [&](int i) {
+      Vec2 S, Gi;
+      if (!f.role[i]) {
+        S = pair_asymmetry_sum(w, f.x[i], f.y[i], f.x.data(), f.y.data(), ff_.of(i));
+        Gi = divergence_weight_sum(w, g_div, f.x[i], f.y[i], f.x.data(), f.y.data(), ff_.of(i));
+        if (nw > 0) {
+          S += pair_asymmetry_sum(w, f.x[i], f.y[i], wall_.x.data(), wall_.y.data(), fw_.of(i));
+          Gi += divergence_weight_sum(w, g_div, f.x[i], f.y[i], wall_.x.data(), wall_.y.data(), fw_.of(i));
+        }
+      }
+      pair_S_[i] = S;
+      pair_G_[i] = Gi;
+    });
+  }
+  struct PairTerm {
+    bool active;
+    const W& w;
+    const G& g;
+    int nf;  // fluid nodes come first
+    Real k;  // 2d/n0
+    const Vec2* S;
+    const Vec2* Gs;
+    Real off_diagonal(int, int j, Real dx, Real dy) const {  // (2d/n0) S_j . g_ij, j moved by the pressure
+      if (j >= nf) return 0;
+      const Vec2 gij = g(w, dx, dy);
+      return k * (S[j].x * gij.x + S[j].y * gij.y);
+    }
+    Real diagonal(int i) const { return i < nf ? -k * (S[i].x * Gs[i].x + S[i].y * Gs[i].y) : Real(0); }
+  };
+  const PairTerm pair_term{pair, w, g_div, nf, 2 * div_scale, pair_S_.data(), pair_G_.data()};
   const auto r = ppe_.solve(w, 2.0 * dim / (lattice_.lambda * n0), n, node_x_.data(), node_y_.data(), node_dirichlet_.data(),
-                            node_source_.data(), node_p_.data(), neighbours, ppe.tolerance, ppe.max_iterations);
+                            node_source_.data(), node_p_.data(), neighbours, ppe.tolerance, ppe.max_iterations, pair_term);
   ++stats_.ppe_solves;
   stats_.ppe_iterations += r.iterations;
   stats_.ppe_max_iterations = std::max(stats_.ppe_max_iterations, r.iterations);

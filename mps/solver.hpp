@@ -89,6 +89,7 @@ class Solver {
   template <class W> void pressure_(const W& w);
   template <class W> Real edge_pressure_(const W& w, int i, Vec2 g) const;
   template <class W> void semi_implicit_pressure_(const W& w, Real dt);
+  template <class W, class G> void semi_implicit_pressure_(const W& w, Real dt, const G& divergence_weight);
   template <class W> void pressure_gradient_(const W& w, Real dt);
   void collisions_(Real dt);
   void settle_(Real dt);
@@ -112,6 +113,7 @@ class Solver {
   // the semi-implicit scheme: the Poisson equation on fluid + wall nodes (fluid first), reused
   PressurePoisson ppe_;
   std::vector<Real> node_x_, node_y_, node_p_, node_source_;
+  std::vector<Vec2> pair_S_, pair_G_;  // the pair term's S_i and G_i (operators/pressure_pair_divergence.hpp)
   std::vector<std::uint8_t> node_dirichlet_;
   std::optional<std::string> ppe_failure_;
   StepStatistics stats_;

@@ -11,6 +11,8 @@
 #include "mps/operators/gradient.hpp"
 #include "mps/operators/laplacian.hpp"
 #include "mps/operators/number_density.hpp"
+#include "mps/operators/number_density_rate.hpp"
+#include "mps/operators/pressure_pair_divergence.hpp"
 #include "mps/operators/pressure_gradient_toyota2005.hpp"
 #include "mps/operators/weight_function.hpp"
 #include "test_support.hpp"
@@ -107,6 +109,52 @@ TYPED_TEST(OperatorsOnLattice, DivergenceOfLinearFieldIsExact) {
     const double div = (dim / this->lc.n0) *
                        divergence_sum(this->w, L.x[i], L.y[i], Vec2{u[i], v[i]}, L.x.data(), L.y.data(), u.data(), v.data(), L.neighbours[i]);
     EXPECT_NEAR(div, 6.0, 6.0 * 1e-10);
+  }
+}
+
+// Dn/Dt (number_density_rate.hpp) is the time derivative of n_i = sum_j w(r_ij) when the
+// particles move with u: against the central difference of n over +-h along a field that is not
+// linear, on a lattice shaken by 10% of DL (so that no sum is zero by symmetry).
+TYPED_TEST(OperatorsOnLattice, NumberDensityRateIsTheTimeDerivativeOfN) {
+  const auto& L = this->L;
+  const std::size_t N = L.x.size();
+  std::vector<double> x(N), y(N), u(N), v(N);
+  for (std::size_t k = 0; k < N; ++k) {
+    x[k] = L.x[k] + 0.1 * this->DL * std::sin(7.0 * k);
+    y[k] = L.y[k] + 0.1 * this->DL * std::cos(5.0 * k);
+    u[k] = 0.3 + 2.0 * x[k] * x[k] - y[k];
+    v[k] = -0.2 + std::sin(40.0 * x[k]) + 3.0 * y[k];
+  }
+  const double h = 1e-6;
+  auto n_at = [&](double s, int i) {
+    std::vector<double> xs(N), ys(N);
+    for (std::size_t k = 0; k < N; ++k) { xs[k] = x[k] + s * u[k]; ys[k] = y[k] + s * v[k]; }
+    return number_density_sum(this->w, xs[i], ys[i], xs.data(), ys.data(), L.neighbours[i]);
+  };
+  for (const int i : L.interior) {
+    const double rate = number_density_rate_sum(this->w, x[i], y[i], Vec2{u[i], v[i]}, x.data(), y.data(), u.data(), v.data(), L.neighbours[i]);
+    const double fd = (n_at(h, i) - n_at(-h, i)) / (2 * h);
+    EXPECT_NEAR(rate, fd, 1e-6 * std::abs(fd) + 1e-9);
+  }
+}
+
+// The split that the Poisson matrix relies on (pressure_pair_divergence.hpp): Toyota's sum is the
+// difference form's plus 2 p_i S_i, on a shaken lattice with an uneven pressure.
+TYPED_TEST(OperatorsOnLattice, ToyotaGradientIsDifferenceFormPlusPairTerm) {
+  const auto& L = this->L;
+  const std::size_t N = L.x.size();
+  std::vector<double> x(N), y(N), p(N);
+  for (std::size_t k = 0; k < N; ++k) {
+    x[k] = L.x[k] + 0.1 * this->DL * std::sin(3.0 * k);
+    y[k] = L.y[k] + 0.1 * this->DL * std::cos(11.0 * k);
+    p[k] = 500.0 + 2000.0 * y[k] + 30.0 * std::sin(13.0 * k);
+  }
+  for (const int i : L.interior) {
+    const Vec2 toyota = pressure_gradient_toyota2005_sum(this->w, x[i], y[i], p[i], x.data(), y.data(), p.data(), L.neighbours[i]);
+    const Vec2 diff = gradient_sum(this->w, x[i], y[i], p[i], x.data(), y.data(), p.data(), L.neighbours[i]);
+    const Vec2 S = pair_asymmetry_sum(this->w, x[i], y[i], x.data(), y.data(), L.neighbours[i]);
+    EXPECT_NEAR(toyota.x, diff.x + 2 * p[i] * S.x, 1e-9 * (std::abs(toyota.x) + 1));
+    EXPECT_NEAR(toyota.y, diff.y + 2 * p[i] * S.y, 1e-9 * (std::abs(toyota.y) + 1));
   }
 }
 

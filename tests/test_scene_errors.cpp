@@ -95,6 +95,23 @@ const BadScene cases[] = {
        j["mps"]["pressure"] = {{"scheme", "semi_implicit"}, {"gradient", "plain"}};
        j["mps"]["free_surface_beta"] = 0.9;
      }, "mps.pressure.gradient", "one of \"toyota_2005\", \"koshizuka_oka_1996\", got \"plain\""},
+    {"pair term with Koshizuka & Oka's gradient", [](json& j) {
+       j["mps"].erase("equation_of_state");
+       j["mps"]["pressure"] = {{"scheme", "semi_implicit"}, {"gradient", "koshizuka_oka_1996"}, {"pair_term", "implicit"}};
+       j["mps"]["free_surface_beta"] = 0.9;
+     }, "mps.pressure.pair_term", "no key with gradient = \"koshizuka_oka_1996\""},
+    {"unknown pair term", [](json& j) {
+       j["mps"].erase("equation_of_state");
+       j["mps"]["pressure"] = {{"scheme", "semi_implicit"}, {"pair_term", "lagged"}};
+       j["mps"]["free_surface_beta"] = 0.9;
+     }, "mps.pressure.pair_term", "one of \"implicit\", \"explicit\", got \"lagged\""},
+    {"divergence without the mixed source", [](json& j) {
+       j["mps"].erase("equation_of_state");
+       j["mps"]["pressure"] = {{"scheme", "semi_implicit"}, {"source", "number_density"}, {"divergence", "mps"}};
+       j["mps"]["free_surface_beta"] = 0.9;
+     }, "mps.pressure.divergence", "no key with source = \"number_density\""},
+    {"pair term in the weakly compressible scheme", [](json& j) { j["mps"]["pressure"] = {{"pair_term", "implicit"}}; },
+     "mps.pressure.pair_term", "no key: it belongs to mps.pressure.scheme = \"semi_implicit\""},
     {"unknown extra field", [](json& j) { j["output"] = {{"extra_fields", {"vorticity"}}}; }, "output.extra_fields[0]", "one of \"free_surface\""},
     {"observer line outside", [](json& j) { j["observers"]["surge_front"] = {{"from", {0.001, 0.001}}, {"to", {2.0, 0.001}}}; },
      "observers.surge_front.to", "a point inside the domain"},

@@ -64,7 +64,10 @@ void write_run_record(const std::string& path, const Solver& solver, int threads
                              {"mean_iterations", stat.ppe_solves > 0 ? double(stat.ppe_iterations) / stat.ppe_solves : 0.0},
                              {"max_iterations", stat.ppe_max_iterations},
                              {"max_residual", stat.ppe_max_residual},
-                             {"tolerance", s.mps.ppe.tolerance}};
+                             {"tolerance", s.mps.ppe.tolerance},
+                             {"divergence", s.mps.ppe.divergence == PpeDivergence::mps ? "mps" : "number_density_rate"},
+                             {"pair_term", s.mps.ppe.pair_term_implicit ? "implicit" : "explicit"},
+                             {"linear_solver", s.mps.ppe.pair_term_implicit ? "bicgstab" : "conjugate_gradient"}};
   j["threads"] = threads;
   j["wall_seconds"] = wall_seconds;
   j["cpu_seconds"] = cpu_seconds;

@@ -24,4 +24,15 @@ Real divergence_sum(const W& w, Real xi, Real yi, Vec2 u_i, const Real* xj, cons
   return div;
 }
 
+/// The pair weight g_ij of <div u>_i = sum_j (u_j - u_i) . g_ij: d/n0 (r_j - r_i) w_ij / r_ij^2.
+struct MpsDivergenceWeight {
+  Real d_over_n0;
+  template <class W>
+  Vec2 operator()(const W& w, Real dx, Real dy) const {
+    const Real r2 = dx * dx + dy * dy;
+    const Real s = d_over_n0 * w.of_r2(r2) / r2;
+    return {s * dx, s * dy};
+  }
+};
+
 }  // namespace mps

@@ -14,6 +14,11 @@
 // in CSR arrays whose capacity survives from one solve to the next (no allocation once they have
 // grown to the problem's size) and solved by Eigen's conjugate gradient with the Jacobi
 // (diagonal) preconditioner, to the relative residual |b - M p| / |b| <= tolerance.
+//
+// An extra operator C on the same stencil (the pair term of Toyota's gradient,
+// pressure_pair_divergence.hpp) turns the equation into <lap p> + C p = s: row i gains c_ij on
+// every neighbour j and c_ii on its diagonal, the matrix is no longer symmetric and the solve is
+// Eigen's BiCGSTAB with the same preconditioner.
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCore>
 #include <cmath>
@@ -39,6 +44,16 @@ class PressurePoisson {
   template <class W, class Neighbours>
   Result solve(const W& w, Real laplacian_scale, int n, const Real* x, const Real* y, const std::uint8_t* dirichlet,
                const Real* source, Real* p, Neighbours&& for_neighbours, Real tolerance, int max_iterations) {
+    const NoExtra none;
+    return solve(w, laplacian_scale, n, x, y, dirichlet, source, p, for_neighbours, tolerance, max_iterations, none);
+  }
+
+  /// The same with the extra operator C: `extra.off_diagonal(i, j, dx, dy)` is c_ij (dx, dy =
+  /// r_j - r_i), `extra.diagonal(i)` is c_ii, `extra.active` false for none (CG, symmetric).
+  template <class W, class Neighbours, class Extra>
+  Result solve(const W& w, Real laplacian_scale, int n, const Real* x, const Real* y, const std::uint8_t* dirichlet,
+               const Real* source, Real* p, Neighbours&& for_neighbours, Real tolerance, int max_iterations,
+               const Extra& extra) {
     unknown_.assign(n, -1);
     int m = 0;
     for (int i = 0; i < n; ++i)
@@ -60,14 +75,15 @@ class PressurePoisson {
         const Real a = laplacian_scale * w.of_r2(dx * dx + dy * dy);
         if (a == 0) return;
         sum += a;
+        const Real c = extra.active ? extra.off_diagonal(i, j, dx, dy) : Real(0);  // M = -(L + C)
         if (unknown_[j] >= 0) {
           inner_.push_back(unknown_[j]);
-          values_.push_back(-a);
+          values_.push_back(-a - c);
         } else {
-          rhs += a * p[j];
+          rhs += (a + c) * p[j];
         }
       });
-      values_[diagonal] = sum;
+      values_[diagonal] = extra.active ? sum - extra.diagonal(i) : sum;
       b_[r] = rhs;
       p_[r] = p[i];  // the first guess: the node's last pressure
       outer_[r + 1] = static_cast<int>(inner_.size());
@@ -82,14 +98,12 @@ class PressurePoisson {
     const Eigen::Map<const Matrix> M(m, m, static_cast<Eigen::Index>(inner_.size()), outer_.data(), inner_.data(), values_.data());
     const Eigen::Map<const Eigen::VectorXd> b(b_.data(), m);
     Eigen::Map<Eigen::VectorXd> sol(p_.data(), m);
-    cg_.setTolerance(tolerance);
-    cg_.setMaxIterations(max_iterations);
-    cg_.compute(M);
-    sol = cg_.solveWithGuess(b, sol);  // starts from the last pressures
-    res.iterations = static_cast<int>(cg_.iterations());
+    bool success;
+    if (extra.active) success = run_(bicgstab_, M, b, sol, tolerance, max_iterations, res);
+    else success = run_(cg_, M, b, sol, tolerance, max_iterations, res);
     const Real bn = b.norm();
     res.residual = bn > 0 ? (b - M * sol).norm() / bn : Real(0);
-    res.converged = cg_.info() == Eigen::Success && res.residual <= tolerance * 1.0000001;
+    res.converged = success && res.residual <= tolerance * 1.0000001;
     for (int i = 0; i < n; ++i)
       if (unknown_[i] >= 0) p[i] = p_[unknown_[i]];
     return res;
@@ -97,6 +111,21 @@ class PressurePoisson {
 
  private:
   using Matrix = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
+  struct NoExtra {
+    static constexpr bool active = false;
+    Real off_diagonal(int, int, Real, Real) const { return 0; }
+    Real diagonal(int) const { return 0; }
+  };
+
+  template <class Solver, class Map, class Rhs, class Sol>
+  static bool run_(Solver& solver, const Map& M, const Rhs& b, Sol& sol, Real tolerance, int max_iterations, Result& res) {
+    solver.setTolerance(tolerance);
+    solver.setMaxIterations(max_iterations);
+    solver.compute(M);
+    sol = solver.solveWithGuess(b, sol);  // starts from the last pressures
+    res.iterations = static_cast<int>(solver.iterations());
+    return solver.info() == Eigen::Success;
+  }
 
   // CSR columns in increasing order within each row, as Eigen's compressed format asks.
   void sort_rows_(int m) {
@@ -113,6 +142,7 @@ class PressurePoisson {
   std::vector<int> unknown_, outer_, inner_;
   std::vector<double> values_, b_, p_;
   Eigen::ConjugateGradient<Matrix, Eigen::Lower | Eigen::Upper, Eigen::DiagonalPreconditioner<double>> cg_;
+  Eigen::BiCGSTAB<Matrix, Eigen::DiagonalPreconditioner<double>> bicgstab_;
 };
 
 }  // namespace mps
