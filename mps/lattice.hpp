@@ -99,7 +99,7 @@ Matrix2 pressure_pair_matrix(const StartLattice& lattice, Real re, Real P, Real 
 Real growth_rate(const Matrix2& K);
 
 /// The fastest lattice mode that the pair forces alone drive (c0 = 0: the semi-implicit scheme
-/// with Toyota's gradient, whose Poisson equation does not see the 2P term), max |omega| over
+/// with Toyota's gradient, whose Poisson equation sees at most the divergence of the 2P term), max |omega| over
 /// the eigenvalues of K and a grid of nk x nk wave vectors in |k_x|, |k_y| <= 1.25 pi/DL, for
 /// P/rho0 = 1 m^2/s^2; it scales as sqrt(P/rho0). kappa = omega DL / sqrt(P/rho0) is 2.19 on the
 /// hexagonal and 2.33 on the square lattice with the cubic spiky w at re = 3.5 DL.

@@ -521,9 +521,10 @@ void Solver::open_boundaries_(Real dt) {
 // fixed dt (checked against that limit in step()). The semi-implicit scheme with Toyota's gradient
 // also keeps omega dt <= 1 for the lattice mode that its pair forces drive, omega = kappa
 // sqrt(p_max/rho0)/DL (lattice.hpp: pressure_pair_frequency; the Poisson equation corrects the
-// divergence that (p_j - p_i) makes, not the 2 p_i sum r_ij w_ij/r^2 of an uneven support, so
-// that part is explicit). The free lattice's update is stable to omega dt = 2; the hexagonal
-// tank at DL 2 mm held still at omega dt = 1.1 and diverged at 1.6.
+// divergence that (p_j - p_i) makes and, with pair_term = implicit, the divergence of the
+// 2 p_i sum r_ij w_ij/r^2 of an uneven support, not that term's divergence-free part, which stays
+// explicit). The free lattice's update is stable to omega dt = 2; the hexagonal tank at DL 2 mm
+// (pair term explicit) held still at omega dt = 1.1 and diverged at 1.6.
 Real Solver::next_dt_() const {
   return scene_.mps.fixed_dt ? *scene_.mps.fixed_dt : stable_dt_();
 }

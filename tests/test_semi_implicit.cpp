@@ -12,7 +12,8 @@
 //     incompressible impulsive-start solution (a Fourier series, below) within 5% at three points
 //     of the back wall; the floor pressure over the collapse is smooth in time (its departure
 //     from a 2 ms running mean below 5% of rho g 2a RMS).
-// (ColumnHeightFollowsMartinMoyce does not pass yet, as for the weakly compressible scheme:
+// (ColumnHeightFollowsMartinMoyce does not pass yet, as for the weakly compressible scheme, nor
+// PressureIsRhoGDepth since the pair term went into the Poisson matrix, +2.2% at the top probe:
 // label `open`, README "Status".)
 #include <gtest/gtest.h>
 
@@ -77,7 +78,8 @@ TEST(SemiImplicitHydrostatic, WaterStaysAtRest) {
 
 // The same tank at half the spacing: Toyota's pair forces are stiffer there (omega ~ sqrt(p/rho0)/DL)
 // and the part of them the Poisson equation does not see is explicit; without its limit in the
-// time step (solver.cpp, step 6) this run diverges at 0.3 s near the floor.
+// time step (solver.cpp, step 6) this run diverged at 0.3 s near the floor (session 13, pair
+// term explicit).
 TEST(SemiImplicitHydrostatic, HalfSpacingStaysAtRest) {
   const auto& run = test::run_variant_once("scenes/hydrostatic.json", "hydrostatic_semi_implicit_half", [](nlohmann::json& j) {
     test::semi_implicit(j);
@@ -152,7 +154,7 @@ TEST(SemiImplicitDamBreak, InitialPressureIsTheImpulsiveStartSolution) {
 // over the collapse (0.03-0.2 s, before the front reaches the far wall; the time scale sqrt(a/g)
 // is 76 ms) the floor pressure departs from its 2 ms running mean by less than 5% of rho g 2a RMS.
 // (With the pair term of Toyota's gradient left explicit the whole column's pressure swings from
-// step to step, 54% of rho g 2a; operators/pressure_pair_divergence.hpp.)
+// step to step: 47% of rho g 2a, 529 Pa; operators/pressure_pair_divergence.hpp.)
 TEST(SemiImplicitDamBreak, FloorPressureIsSmoothInTime) {
   const auto& run = dam_break_pressure();
   ASSERT_EQ(run.status, run_completed);

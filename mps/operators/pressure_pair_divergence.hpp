@@ -11,8 +11,9 @@
 // (<div grad p> ~ <lap p>). The second pushes particles away from the side where their support
 // is crowded, in proportion to p_i; left out of the equation, its divergence comes back in the
 // next step's source and the pressure of a moving column swings from step to step (the dam break
-// at DL = a/20: +-600 Pa about a 650 Pa mean at the floor; at a/40 the run tears apart). Its
-// divergence is linear in p and has the Laplacian's stencil, so it goes into the matrix:
+// at DL = a/20: 530 Pa RMS about a 2 ms running mean at the floor, 47% of rho g 2a; at a/40
+// the run tore apart). Its divergence is linear in p and has the Laplacian's stencil, so it
+// goes into the matrix:
 //
 //   <lap p>_i + <div (2d/n0) p S>_i = rho/dt <div u*>_i,   <div v>_i = sum_j (v_j - v_i) . g_ij,
 //
