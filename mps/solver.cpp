@@ -323,13 +323,9 @@ void Solver::semi_implicit_pressure_(const W& w, Real dt, const G& g_div) {
   // (they lack the upstream half of their support and are flagged free surface anyway). The
   // outflow buffer holds its hydrostatic pressure: it is the tailwater's pressure condition.
   const Real inflow_unknown_from = inflow_ ? inflow_->section_x() - 2 * scene_.mps.DL : Real(0);
-  const bool rate = ppe.divergence == PpeDivergence::number_density_rate;
-  // <div u>_i over one neighbour set: -(1/n0) Dn/Dt or d/n0 sum (u_j - u_i) . r_ij w / r^2
+  // <div u>_i over one neighbour set with the pair weight g_div: -(1/n0) Dn/Dt or the MPS operator
   auto divergence = [&](Real xi, Real yi, Vec2 u_i, const Real* xj, const Real* yj, const Real* uj, const Real* vj,
-                        std::span<const int> js) {
-    return rate ? -number_density_rate_sum(w, xi, yi, u_i, xj, yj, uj, vj, js) / n0
-                : div_scale * divergence_sum(w, xi, yi, u_i, xj, yj, uj, vj, js);
-  };
+                        std::span<const int> js) { return weighted_divergence_sum(w, g_div, xi, yi, u_i, xj, yj, uj, vj, js); };
   for_each_particle(nf, [&](int i) {
     Real div = 0;
     if (mixed) {
@@ -353,7 +349,7 @@ void Solver::semi_implicit_pressure_(const W& w, Real dt, const G& g_div) {
   });
   for_each_particle(nw, [&](int k) {
     Real div = 0;
-    if (mixed && wall_.is_wall[k]) {  // a wall at rest: sum over its fluid neighbours of u_j . r_ij w / r^2
+    if (mixed && wall_.is_wall[k]) {  // a wall at rest: sum over its fluid neighbours of u_j . g_kj
       div = divergence(wall_.x[k], wall_.y[k], Vec2{}, f.x.data(), f.y.data(), f.u.data(), f.v.data(), wf_.of(k));
     }
     const int i = nf + k;

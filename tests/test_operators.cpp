@@ -112,7 +112,7 @@ TYPED_TEST(OperatorsOnLattice, DivergenceOfLinearFieldIsExact) {
   }
 }
 
-// Dn/Dt (number_density_rate.hpp) is the time derivative of n_i = sum_j w(r_ij) when the
+// Dn/Dt (number_density_rate.hpp: its pair weight in weighted_divergence_sum) is the time derivative of n_i = sum_j w(r_ij) when the
 // particles move with u: against the central difference of n over +-h along a field that is not
 // linear, on a lattice shaken by 10% of DL (so that no sum is zero by symmetry).
 TYPED_TEST(OperatorsOnLattice, NumberDensityRateIsTheTimeDerivativeOfN) {
@@ -132,7 +132,9 @@ TYPED_TEST(OperatorsOnLattice, NumberDensityRateIsTheTimeDerivativeOfN) {
     return number_density_sum(this->w, xs[i], ys[i], xs.data(), ys.data(), L.neighbours[i]);
   };
   for (const int i : L.interior) {
-    const double rate = number_density_rate_sum(this->w, x[i], y[i], Vec2{u[i], v[i]}, x.data(), y.data(), u.data(), v.data(), L.neighbours[i]);
+    // Dn/Dt = -n0 <div u> with the rate's pair weight
+    const double rate = -this->lc.n0 * weighted_divergence_sum(this->w, NumberDensityRateWeight{this->lc.n0}, x[i], y[i], Vec2{u[i], v[i]},
+                                                               x.data(), y.data(), u.data(), v.data(), L.neighbours[i]);
     const double fd = (n_at(h, i) - n_at(-h, i)) / (2 * h);
     EXPECT_NEAR(rate, fd, 1e-6 * std::abs(fd) + 1e-9);
   }

@@ -7,29 +7,15 @@
 //
 // Dn/Dt is the exact time derivative of n_i = sum_j w(r_ij) for the velocities given, so a
 // Poisson source built on it speaks of the same quantity as the number-density error beside it.
-// Returns the sum over one neighbour set; pass null for a field that is zero on these sources
-// (walls at rest).
+// As a pair weight for weighted_divergence_sum (divergence.hpp):
+//
+//   <div u>_i = sum_j (u_j - u_i) . g_ij,   g_ij = -(1/n0) dw/dr (r_j - r_i) / r_ij
 #include <cmath>
-#include <span>
 
 #include "mps/types.hpp"
 
 namespace mps {
 
-template <class W>
-Real number_density_rate_sum(const W& w, Real xi, Real yi, Vec2 u_i, const Real* xj, const Real* yj,
-                             const Real* uj, const Real* vj, std::span<const int> js) {
-  Real rate = 0;
-  for (const int j : js) {
-    const Real dx = xj[j] - xi, dy = yj[j] - yi;
-    const Real r = std::sqrt(dx * dx + dy * dy);
-    const Real u_j = uj ? uj[j] : Real(0), v_j = vj ? vj[j] : Real(0);
-    rate += w.derivative(r) * ((u_j - u_i.x) * dx + (v_j - u_i.y) * dy) / r;
-  }
-  return rate;
-}
-
-/// The pair weight g_ij of <div u>_i = sum_j (u_j - u_i) . g_ij: -(1/n0) dw/dr (r_j - r_i)/r_ij.
 struct NumberDensityRateWeight {
   Real n0;
   template <class W>
