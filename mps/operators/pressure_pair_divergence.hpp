@@ -23,23 +23,10 @@
 // divergence.hpp). The matrix is no longer symmetric.
 #include <span>
 
+#include "mps/operators/divergence.hpp"
 #include "mps/types.hpp"
 
 namespace mps {
-
-/// S_i = sum_j r_ij w_ij / r_ij^2 over one neighbour set.
-template <class W>
-Vec2 pair_asymmetry_sum(const W& w, Real xi, Real yi, const Real* xj, const Real* yj, std::span<const int> js) {
-  Vec2 s;
-  for (const int j : js) {
-    const Real dx = xj[j] - xi, dy = yj[j] - yi;
-    const Real r2 = dx * dx + dy * dy;
-    const Real f = w.of_r2(r2) / r2;
-    s.x += f * dx;
-    s.y += f * dy;
-  }
-  return s;
-}
 
 /// G_i = sum_j g_ij over one neighbour set, for the divergence weight g.
 template <class W, class G>
@@ -51,6 +38,12 @@ Vec2 divergence_weight_sum(const W& w, const G& g, Real xi, Real yi, const Real*
     s.y += gij.y;
   }
   return s;
+}
+
+/// S_i = sum_j r_ij w_ij / r_ij^2 over one neighbour set: the MPS divergence's pair weight summed.
+template <class W>
+Vec2 pair_asymmetry_sum(const W& w, Real xi, Real yi, const Real* xj, const Real* yj, std::span<const int> js) {
+  return divergence_weight_sum(w, MpsDivergenceWeight{1}, xi, yi, xj, yj, js);
 }
 
 }  // namespace mps
