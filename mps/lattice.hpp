@@ -44,6 +44,15 @@ struct StartLattice {
   std::pair<int, int> rows(Real lo, Real hi) const {
     return {int(std::ceil(lo / dy() - 0.5 - 1e-9)), int(std::floor(hi / dy() - 0.5 + 1e-9))};
   }
+  /// The faces of the rows filled between lo and hi, half a row spacing below the first and
+  /// above the last: (j0 dy, (j1 + 1) dy). The water the fill holds is (j1 - j0 + 1) dy deep,
+  /// hi - lo when both are whole multiples of dy (the square lattice at a DL that divides the
+  /// block), otherwise up to dy/2 off at each face (the hexagonal rows: 27 of 3.72 mm, 0.1005 m,
+  /// in a 0.1 m block at DL = 4 mm).
+  std::pair<Real, Real> filled_faces(Real lo, Real hi) const {
+    const auto [j0, j1] = rows(lo, hi);
+    return {j0 * dy(), (j1 + 1) * dy()};
+  }
   std::pair<int, int> columns(int j, Real lo, Real hi) const {
     return {int(std::ceil(lo / dx() - shift(j) - 1e-9)), int(std::floor(hi / dx() - shift(j) + 1e-9))};
   }

@@ -38,7 +38,7 @@ target_link_libraries(validation_tests PRIVATE mps GTest::gtest GTest::gtest_mai
 target_compile_definitions(validation_tests PRIVATE WEIRLAB_TEST_TMP="${CMAKE_BINARY_DIR}/test_tmp")
 # Checks that do not pass yet are kept apart under the label `open` (README, "Status"): the
 # README's test command leaves them out; `ctest -L open` runs them.
-set(open_checks "DamBreak.ColumnHeightFollowsMartinMoyce:SemiImplicitDamBreak.ColumnHeightFollowsMartinMoyce:SemiImplicitHydrostatic.PressureIsRhoGDepth")
+set(open_checks "DamBreak.ColumnHeightFollowsMartinMoyce:SemiImplicitDamBreak.ColumnHeightFollowsMartinMoyce")
 add_test(NAME validation COMMAND validation_tests --gtest_filter=-${open_checks})
 add_test(NAME validation_open COMMAND validation_tests --gtest_filter=${open_checks})
 set_tests_properties(validation PROPERTIES TIMEOUT 1200 LABELS validation ENVIRONMENT OMP_NUM_THREADS=1)

@@ -131,6 +131,32 @@ TEST(HexagonalLattice, TankParticles) {
   EXPECT_GT(walls, (water.width() + 2 * water.height()) / a);
 }
 
+/// filled_faces against the particles the fill put in the shipped tank: its rows' faces lie half
+/// a row spacing below the lowest row and above the highest, within dy/2 of the block's faces
+/// (27 rows, 0.1005 m of water, in the 0.1 m block: the level of the still-water checks); on the
+/// square lattice at a DL that divides the block they are the block's faces.
+TEST(HexagonalLattice, FilledFacesBoundTheRows) {
+  const Scene scene = read_scene_file(test::source_path("scenes/hydrostatic.json"));
+  const InitialParticles p = build_particles(scene);
+  const StartLattice L = scene.start_lattice();
+  const Box water = scene.fluid_blocks[0];
+  double lowest = 1e9, highest = -1e9;
+  for (int i = 0; i < p.fluid.size(); ++i) {
+    lowest = std::min(lowest, p.fluid.y[i]);
+    highest = std::max(highest, p.fluid.y[i]);
+  }
+  const auto [bottom, top] = L.filled_faces(water.min.y, water.max.y);
+  EXPECT_NEAR(bottom, lowest - L.dy() / 2, 1e-12);
+  EXPECT_NEAR(top, highest + L.dy() / 2, 1e-12);
+  EXPECT_NEAR(std::round((top - bottom) / L.dy()), (highest - lowest) / L.dy() + 1, 1e-9) << "whole rows";
+  EXPECT_LE(std::abs(top - water.max.y), L.dy() / 2);
+  EXPECT_LE(std::abs(bottom - water.min.y), L.dy() / 2);
+  const StartLattice square{LatticeKind::square, 0.004};
+  const auto [b0, t0] = square.filled_faces(0.0, 0.1);
+  EXPECT_NEAR(b0, 0.0, 1e-12);
+  EXPECT_NEAR(t0, 0.1, 1e-12);
+}
+
 /// second_row (the n/n0 that the semi-implicit scheme's free-surface test must stay below) against
 /// the number density summed directly over the shipped tank's particles: a particle of the
 /// second row from the top, mid-width, has the water below it and one row above.

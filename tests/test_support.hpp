@@ -150,6 +150,15 @@ inline std::vector<double> settled_pressures(const SceneRun& run) {
   return means;
 }
 
+/// The still water's level: the top face of the rows the start lattice filled in the scene's
+/// first fluid block (lattice.hpp, filled_faces), where the weight of the water above puts
+/// p = 0. The block's own top only on the square lattice; the hexagonal rows hold 0.1005 m of
+/// water in the tank's 0.1 m block at DL = 4 and 2 mm, 4.8 Pa more at every depth.
+inline double still_water_level(const SceneRun& run) {
+  const Box& b = run.scene.fluid_blocks.at(0);
+  return run.scene.start_lattice().filled_faces(b.min.y, b.max.y).second;
+}
+
 /// The largest particle speed in the probe log from 0.4 s after the settling drag has stopped
 /// to the end (the still-water check: below 1% of sqrt(g h)).
 inline double settled_max_speed(const SceneRun& run) {

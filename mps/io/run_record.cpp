@@ -27,6 +27,12 @@ void write_run_record(const std::string& path, const Solver& solver, int threads
   j["lambda"] = solver.lattice().lambda;
   j["particles"] = solver.fluid().size() + solver.wall().size();
   j["particles_by_kind"] = {{"fluid", solver.fluid().size()}, {"wall", walls}, {"ghost", ghosts}};
+  // The depth of water each fluid block's rows hold (lattice.hpp, filled_faces): the scene's
+  // height on the square lattice, up to half a row spacing off at each face on the hexagonal one.
+  for (const Box& b : s.fluid_blocks) {
+    const auto [bottom, top] = s.start_lattice().filled_faces(b.min.y, b.max.y);
+    j["fluid_blocks"].push_back({{"min", {b.min.x, b.min.y}}, {"max", {b.max.x, b.max.y}}, {"filled_bottom", bottom}, {"filled_top", top}});
+  }
   if (solver.open()) {
     const Real DL2 = s.mps.DL * s.mps.DL;
     j["particles_by_kind"]["stored"] = solver.pool().stored();
