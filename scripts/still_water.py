@@ -31,6 +31,8 @@ def main(argv):
     ap.add_argument("--sound-speed", type=float)
     ap.add_argument("--from", dest="t0", type=float, default=1.0)
     a = ap.parse_args(argv[1:])
+    if a.sound_speed and a.scheme == "semi_implicit":
+        ap.error("--sound-speed: the semi-implicit scheme has no equation of state (use --scheme wc)")
 
     scene = json.load(open(os.path.join(ROOT, "scenes", "hydrostatic.json")))
     mps = scene["mps"]
