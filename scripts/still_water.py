@@ -6,6 +6,7 @@ measurement behind the still-water checks' level (README, Status, session 16).
 
     /usr/bin/python3 scripts/still_water.py OUT_DIR [--scheme wc|semi_implicit] [--resolution DL]
                                              [--block-top Y] [--sound-speed C0] [--from T]
+                                             [--mps BUILD/bin/mps]
 
 Runs `build/bin/mps run` on scenes/hydrostatic.json (one thread) with the changes asked (the
 semi-implicit scheme as its checks run it: the pressure block and free_surface_beta 0.9,
@@ -30,6 +31,7 @@ def main(argv):
     ap.add_argument("--block-top", type=float)
     ap.add_argument("--sound-speed", type=float)
     ap.add_argument("--from", dest="t0", type=float, default=1.0)
+    ap.add_argument("--mps", default=os.path.join(ROOT, "build", "bin", "mps"))
     a = ap.parse_args(argv[1:])
     if a.sound_speed and a.scheme == "semi_implicit":
         ap.error("--sound-speed: the semi-implicit scheme has no equation of state (use --scheme wc)")
@@ -49,7 +51,7 @@ def main(argv):
     os.makedirs(a.out, exist_ok=True)
     scene_file = os.path.join(a.out, "scene.input.json")
     json.dump(scene, open(scene_file, "w"), indent=1)
-    run = subprocess.run([os.path.join(ROOT, "build", "bin", "mps"), "run", scene_file, "--out", os.path.join(a.out, "run"), "--threads", "1"],
+    run = subprocess.run([a.mps, "run", scene_file, "--out", os.path.join(a.out, "run"), "--threads", "1"],
                          env=dict(os.environ, OMP_NUM_THREADS="1"))
     if run.returncode != 0:
         print("error: %s: the run did not complete (exit %d); see %s/run/run.json" % (scene_file, run.returncode, a.out), file=sys.stderr)

@@ -70,6 +70,9 @@ add_test(NAME collect_surface COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DI
 add_test(NAME record_wall_to_steady COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_record.py ${CMAKE_SOURCE_DIR})
 add_test(NAME modular_limit_crossing COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_modular_limit.py ${CMAKE_SOURCE_DIR})
 add_test(NAME equal_error_costs COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_equal_error.py ${CMAKE_SOURCE_DIR})
+# The still tank follows the water its start lattice holds (scripts/still_water.py, a lowered block).
+add_test(NAME still_water_level COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_still_water.py ${CMAKE_SOURCE_DIR} $<TARGET_FILE:mps_cli>)
+set_tests_properties(still_water_level PROPERTIES TIMEOUT 300 ENVIRONMENT OMP_NUM_THREADS=1)
 
 # The VOF reference: meshes of every shipped scene, a coarse weir run, two ranks, bad input.
 add_test(NAME foam COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/foam_test.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test_tmp/foam)
