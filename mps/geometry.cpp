@@ -97,10 +97,10 @@ InitialParticles build_particles(const Scene& scene) {
   for (const Box& b : scene.fluid_blocks) {
     auto [j0, j1] = lattice.rows(b.min.y, b.max.y);
     // A moving block (a uniform start, q over its depth h): its particles carry the water as
-    // the depth between the filled rows' faces, (j1 - j0 + 1) dy, so they pass the same
-    // discharge at u h / ((j1 - j0 + 1) dy).
+    // the depth between the filled rows' faces (lattice.hpp, filled_faces), (j1 - j0 + 1) dy, so
+    // they pass the same discharge at u h / ((j1 - j0 + 1) dy).
     Vec2 u0 = scene.initial_velocity(b);
-    if (const auto [bottom, top] = lattice.filled_faces(b.min.y, b.max.y); j1 >= j0) u0 = (b.height() / (top - bottom)) * u0;
+    if (j1 >= j0) u0 = (b.height() / ((j1 - j0 + 1) * lattice.dy())) * u0;
     for (int j = j0; j <= j1; ++j) {
       auto [i0, i1] = lattice.columns(j, b.min.x, b.max.x);
       for (int i = i0; i <= i1; ++i) {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <type_traits>
 
 #include "mps/boundaries/free_surface.hpp"
 #include "mps/boundaries/ghost_pressure.hpp"
@@ -383,10 +384,12 @@ void Solver::semi_implicit_pressure_(const W& w, Real dt, const G& g_div) {
       Vec2 S, Gi;
       if (!f.role[i]) {
         S = pair_asymmetry_sum(w, f.x[i], f.y[i], f.x.data(), f.y.data(), ff_.of(i));
-        Gi = divergence_weight_sum(w, g_div, f.x[i], f.y[i], f.x.data(), f.y.data(), ff_.of(i));
-        if (nw > 0) {
-          S += pair_asymmetry_sum(w, f.x[i], f.y[i], wall_.x.data(), wall_.y.data(), fw_.of(i));
-          Gi += divergence_weight_sum(w, g_div, f.x[i], f.y[i], wall_.x.data(), wall_.y.data(), fw_.of(i));
+        if (nw > 0) S += pair_asymmetry_sum(w, f.x[i], f.y[i], wall_.x.data(), wall_.y.data(), fw_.of(i));
+        if constexpr (std::is_same_v<G, MpsDivergenceWeight>) {
+          Gi = g_div.d_over_n0 * S;  // the MPS weight summed is (d/n0) S_i: no second loop
+        } else {
+          Gi = divergence_weight_sum(w, g_div, f.x[i], f.y[i], f.x.data(), f.y.data(), ff_.of(i));
+          if (nw > 0) Gi += divergence_weight_sum(w, g_div, f.x[i], f.y[i], wall_.x.data(), wall_.y.data(), fw_.of(i));
         }
       }
       pair_S_[i] = S;
