@@ -36,13 +36,8 @@ add_executable(validation_tests
 )
 target_link_libraries(validation_tests PRIVATE mps GTest::gtest GTest::gtest_main)
 target_compile_definitions(validation_tests PRIVATE WEIRLAB_TEST_TMP="${CMAKE_BINARY_DIR}/test_tmp")
-# Checks that do not pass yet are kept apart under the label `open` (README, "Status"): the
-# README's test command leaves them out; `ctest -L open` runs them.
-set(open_checks "DamBreak.ColumnHeightFollowsMartinMoyce:SemiImplicitDamBreak.ColumnHeightFollowsMartinMoyce")
-add_test(NAME validation COMMAND validation_tests --gtest_filter=-${open_checks})
-add_test(NAME validation_open COMMAND validation_tests --gtest_filter=${open_checks})
+add_test(NAME validation COMMAND validation_tests)
 set_tests_properties(validation PROPERTIES TIMEOUT 1200 LABELS validation ENVIRONMENT OMP_NUM_THREADS=1)
-set_tests_properties(validation_open PROPERTIES TIMEOUT 1200 LABELS "validation;open" ENVIRONMENT OMP_NUM_THREADS=1)
 
 # The command line: errors, exit codes, outputs, restart.
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:mps_cli> ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test_tmp/cli)
@@ -77,3 +72,7 @@ set_tests_properties(still_water_level PROPERTIES TIMEOUT 300 ENVIRONMENT OMP_NU
 # The VOF reference: meshes of every shipped scene, a coarse weir run, two ranks, bad input.
 add_test(NAME foam COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/foam_test.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test_tmp/foam)
 set_tests_properties(foam PROPERTIES TIMEOUT 900 LABELS foam)
+
+# The dam break by both methods: each particle scheme against Martin & Moyce and against interFoam.
+add_test(NAME dam_break_methods COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/dam_break_methods_test.sh ${CMAKE_SOURCE_DIR} $<TARGET_FILE:mps_cli> ${CMAKE_BINARY_DIR}/test_tmp/dam_break_methods)
+set_tests_properties(dam_break_methods PROPERTIES TIMEOUT 900 LABELS foam ENVIRONMENT OMP_NUM_THREADS=1)

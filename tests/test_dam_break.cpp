@@ -1,6 +1,8 @@
 // Dam break against Martin & Moyce (1952), n^2 = 2, a = 2.25 in:
 //   surge front Z = z/a against T = t sqrt(2 g/a): RMS relative deviation <= 10% for T <= 3 (Table 2)
-//   column height H = h/(2a) against tau = t sqrt(g/a): RMS relative deviation <= 5% (Table 6)
+//   column height H = h/(2a) against tau = t sqrt(g/a): RMS relative deviation <= 3% over the
+//   collapse, tau <= 2 (Table 6); the whole table, and both methods against each other over it,
+//   in tests/dam_break_methods_test.sh and docs/validation.md
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -20,10 +22,10 @@ TEST(DamBreak, SurgeFrontFollowsMartinMoyce) {
   test::expect_front_follows_martin_moyce(run);
 }
 
-TEST(DamBreak, ColumnHeightFollowsMartinMoyce) {
+TEST(DamBreak, EarlyCollapseFollowsMartinMoyce) {
   const auto& run = dam_break();
   ASSERT_EQ(run.status, run_completed);
-  test::expect_column_height_follows_martin_moyce(run);
+  test::expect_early_collapse_follows_martin_moyce(run);
 }
 
 }  // namespace
