@@ -76,3 +76,7 @@ set_tests_properties(foam PROPERTIES TIMEOUT 900 LABELS foam)
 # The dam break by both methods: each particle scheme against Martin & Moyce and against interFoam.
 add_test(NAME dam_break_methods COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/dam_break_methods_test.sh ${CMAKE_SOURCE_DIR} $<TARGET_FILE:mps_cli> ${CMAKE_BINARY_DIR}/test_tmp/dam_break_methods)
 set_tests_properties(dam_break_methods PROPERTIES TIMEOUT 900 LABELS foam ENVIRONMENT OMP_NUM_THREADS=1)
+
+# A campaign on a one-node SLURM cluster: submit, status, the dependent report, a cancelled run resumed.
+add_test(NAME slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test_tmp/slurm)
+set_tests_properties(slurm PROPERTIES TIMEOUT 2400 LABELS "foam;slurm" RUN_SERIAL FALSE)
