@@ -88,13 +88,16 @@ PY
 
 # ---- bad campaign files and options ---------------------------------------------------------------
 printf '{"name": "x", "runz": []}' > "$work/bad1.json"
-expect_error "unknown key" "^error: .*bad1.json: runz: one of description, name, reference, runs, truth" "$camp" run "$work/bad1.json" --out "$work/none"
+expect_error "unknown key" "^error: .*bad1.json: runz: one of description, modular_limit, name, reference, runs, truth" "$camp" run "$work/bad1.json" --out "$work/none"
 printf '{"name": "x", "runs": [{"scene": "scenes/dam_break.json", "method": "sph", "resolutions": [0.005]}]}' > "$work/bad2.json"
 expect_error "unknown method" '^error: .*bad2.json: runs\[0\].method: "mps" or "foam", got "sph"' "$camp" run "$work/bad2.json" --out "$work/none"
 printf '{"name": "x", "truth": "nope", "runs": [{"scene": "scenes/dam_break.json", "method": "mps", "resolutions": [0.005]}]}' > "$work/bad3.json"
 expect_error "truth not a run" "^error: .*bad3.json: truth: the id of one of the campaign's runs \(dam_break-mps-base-0.005\)" "$camp" run "$work/bad3.json" --out "$work/none"
 printf '{"name": "x", "runs": [{"scene": "scenes/dam_break.json", "method": "mps", "resolutions": [-1]}]}' > "$work/bad4.json"
 expect_error "bad resolution" "^error: .*bad4.json: runs\[0\].resolutions: a non-empty list of numbers > 0" "$camp" run "$work/bad4.json" --out "$work/none"
+printf '{"name": "x", "reference": "scenes/reference/weir_xiao_jin_2016.json", "modular_limit": {"rise_tolerance": 0.0015}, "runs": [{"scene": "scenes/dam_break.json", "method": "mps", "resolutions": [0.005]}]}' > "$work/bad5.json"
+expect_error "modular_limit without a depth tolerance" "^error: .*bad5.json: modular_limit: an object of rise_tolerance and upstream_depth_tolerance" "$camp" run "$work/bad5.json" --out "$work/none"
+expect_error "a scheduler option given to run" "^error: \(command line\): --partition: one of --out, --jobs, --only" "$camp" run "$work/small.json" --out "$work/none" --partition debug
 expect_error "bad --jobs" "^error: \(command line\): --jobs: a whole number >= 1, got 0" "$camp" run "$work/small.json" --out "$work/none" --jobs 0
 expect_error "unknown --only" "^error: .*small.json: --only: a run id of the campaign" "$camp" run "$work/small.json" --out "$work/none" --only nope
 check "nothing written for bad input" test ! -e "$work/none"
