@@ -12,11 +12,19 @@ mkdir -p "$dir"
 dir=$(cd "$dir" && pwd)
 conf=$dir/slurm.conf
 
-stop() {
+stop() {  # each daemon SIGTERM, then SIGKILL if it has not gone within 15 s
+  local pids=() p
   for d in slurmd slurmctld munged; do
-    [ -f "$dir/$d.pid" ] && kill "$(cat "$dir/$d.pid")" 2>/dev/null || true
+    [ -f "$dir/$d.pid" ] && pids+=("$(cat "$dir/$d.pid")")
   done
-  sleep 1
+  for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done
+  for _ in $(seq 30); do
+    alive=0
+    for p in "${pids[@]}"; do kill -0 "$p" 2>/dev/null && alive=1; done
+    [ $alive -eq 0 ] && break
+    sleep 0.5
+  done
+  for p in "${pids[@]}"; do kill -9 "$p" 2>/dev/null || true; done
   rm -f "$dir"/*.pid
 }
 

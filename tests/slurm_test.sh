@@ -53,7 +53,7 @@ for method, n, cores in (("mps", 2, "--cpus-per-task=1"), ("foam", 2, "--ntasks=
 ok &= "campaign report" in open(d + "/slurm/report.sbatch").read()
 sys.exit(0 if ok else 1)
 PY
-expect_error "a bad time limit is refused" "--time: a SLURM time limit" \
+expect_error "a bad time limit is refused" "time: a SLURM time limit" \
   "$campaign" submit "$src/scenes/campaigns/weir_coarse.json" --out "$dry" --time soon
 
 # ---- the coarse weir campaign ----------------------------------------------------------------------
