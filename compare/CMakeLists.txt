@@ -1,4 +1,4 @@
-# compare: both methods' results on common sections, and their agreement (DESIGN.md).
+# compare: both methods' results on common sections, and their agreement (docs/compare.md).
 add_library(compare_lib
   csv_table.cpp
   run_results.cpp

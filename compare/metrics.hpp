@@ -1,6 +1,6 @@
 #pragma once
 // Agreement of a computed profile a_i with a reference b_i over the N points where both are
-// numbers (metrics.json, DESIGN.md):
+// numbers (docs/design.md, "metrics.json"):
 //   RMSE   = sqrt( 1/N sum (a_i - b_i)^2 )
 //   max    = max |a_i - b_i|
 //   rel L2 = sqrt( sum (a_i - b_i)^2 / sum b_i^2 )

@@ -22,7 +22,7 @@ RunInfo read_info(const std::string& dir, const mps::Scene& scene) {
     throw CompareError(path, "(file)", std::string("JSON (") + e.what() + ")");
   }
   auto need = [&](const char* key) -> const nlohmann::json& {
-    if (!j.contains(key)) throw CompareError(path, key, "a key of run.json (DESIGN.md, run.json)");
+    if (!j.contains(key)) throw CompareError(path, key, "a key of run.json (docs/design.md)");
     return j.at(key);
   };
   RunInfo r;

@@ -1,5 +1,5 @@
 #pragma once
-// One run's results, particle or VOF, from the files of DESIGN.md's contract that both methods
+// One run's results, particle or VOF, from the files of the contract (docs/design.md) that both methods
 // write: run.json, surface.csv (t, x, eta), sections.csv (t, x, y, alpha, u, v, p).
 #include <optional>
 #include <string>

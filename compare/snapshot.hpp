@@ -1,7 +1,7 @@
 #pragma once
 // The picture a hydraulic engineer looks at first: the particles at one time beside the VOF
 // field at the same time. compare picks the time and reads the particles from the run's H5Part
-// output (particles.h5, DESIGN.md); scripts/plot_compare.py draws them beside alpha.water.
+// output (particles.h5, docs/outputs.md); scripts/plot_compare.py draws them beside alpha.water.
 //
 //   time   the latest particle snapshot inside the particle run's averaging window at which the
 //          VOF run also wrote its fields (a time directory of FOAM_DIR/case within `tolerance`);

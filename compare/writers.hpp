@@ -1,5 +1,5 @@
 #pragma once
-// compare's outputs (DESIGN.md, metrics.json), each written atomically:
+// compare's outputs (docs/design.md, "metrics.json"), each written atomically:
 //   metrics.json   runs, windows, hydraulics, and per quantity and pair RMSE, max |error|,
 //                  relative L2, points, window, units
 //   surface.csv    x, bed, eta_<method>, eta_<method>_std (the averaged profiles)

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""run.json of a VOF run (DESIGN.md, run.json): record.py OUT STATUS REASON RANKS START_WALL.
+"""run.json of a VOF run (docs/design.md, "run.json"): record.py OUT STATUS REASON RANKS START_WALL.
 
 Read from the case and the logs foam_run keeps: cells (checkMesh), steps and CPU seconds
 (interFoam's log: the last ExecutionTime is one rank's CPU time), simulated time reached (the

@@ -101,7 +101,7 @@ def geo(scene, thickness):
 # ---- fields and boundary conditions -------------------------------------------------------------
 
 def boundary_conditions(scene, patches, thickness):
-    """Per field, per patch: the dictionary body. See README, 'The VOF cases'."""
+    """Per field, per patch: the dictionary body. See docs/vof.md, 'Boundary conditions'."""
     q = scene.get("inflow", {}).get("q", 0.0)
     out = scene.get("outflow", {})
     turb = scene["foam"]["turbulence"] != "laminar"
@@ -133,9 +133,9 @@ def boundary_conditions(scene, patches, thickness):
                           "alpha alpha.water; value uniform (0 0 0);" % fmt(q * thickness))
             bc["p_rgh"][p] = "type fixedFluxPressure; value uniform 0;"
             # The velocity is flowRate alpha_f / sum(alpha_f S) on each face, so the water flux
-            # sum(alpha_f^2 u S) falls short of flowRate on partly wet faces (0.4% on the
-            # medium weir mesh). foam_run measures the shortfall in a first stage and corrects
-            # flowRate for the rest of the run (README). Bounds of 0 and 1 keep the inlet's
+            # sum(alpha_f^2 u S) falls short of flowRate on partly wet faces. foam_run runs a
+            # channel in stages and rescales flowRate after each by the shortfall it measured
+            # (foam_cases/correct_inflow.py; docs/vof.md, 'Boundary conditions'). Bounds of 0 and 1 keep the inlet's
             # interface smooth (bounds of 0.5 made every face wet or dry and the discharge
             # exact, but the jumps of the wet height kept a seiche of +-8 mm going upstream).
             bc["alpha.water"][p] = "type variableHeightFlowRate; lowerBound 0; upperBound 1; value uniform 0;"

@@ -1,5 +1,5 @@
 #pragma once
-// `mps run`: drives the solver through a scene, writes the outputs of DESIGN.md's contract
+// `mps run`: drives the solver through a scene, writes the outputs of the contract (docs/design.md)
 // (snapshots, probes.csv, run.json), checkpoints at a wall-clock interval, continues from one.
 #include <string>
 

@@ -266,7 +266,7 @@ Scene parse_scene(const json& j, const std::string& file) {
                              in->number("initial_depth", positive, "m")};
     s.inflow->uniform_start = in->choice("initial_flow", {"rest", "uniform"}, "rest") == "uniform";
     // moving water under a ramped gravity is not held down: a weir's start threw particles out
-    // of the channel within 0.5 s (README, Scenes)
+    // of the channel within 0.5 s (docs/scenes.md, "Starting from rest or moving")
     if (s.inflow->uniform_start && s.gravity_ramp_time > 0)
       top.fail("gravity_ramp_time", "0 s with inflow.initial_flow = \"uniform\" (water that starts moving needs gravity from the "
                                     "start), got " + fmt(s.gravity_ramp_time) + " s");

@@ -53,7 +53,7 @@ struct Scene {
   std::vector<Box> fluid_blocks;  // rectangles filled with fluid at t = 0
   std::vector<Box> walls;         // solid rectangles (wall + ghost particles at their faces)
 
-  /// A channel with a sharp-edged rectangular weir (DESIGN.md coordinates: x = 0 at the weir's
+  /// A channel with a sharp-edged rectangular weir (docs/design.md, "Coordinates and units": x = 0 at the weir's
   /// upstream face, y = 0 on the bed). When a scene has one, `domain`, `walls` and
   /// `fluid_blocks` are derived from it (and the scene may not give them).
   struct Channel {

@@ -15,7 +15,7 @@ inline Vec2 operator+(Vec2 a, Vec2 b) { return {a.x + b.x, a.y + b.y}; }
 inline Vec2 operator-(Vec2 a, Vec2 b) { return {a.x - b.x, a.y - b.y}; }
 inline Vec2 operator*(Real s, Vec2 a) { return {s * a.x, s * a.y}; }
 
-/// Particle kinds as written to the `kind` field (DESIGN.md, particle output; 3 and 4 are the
+/// Particle kinds as written to the `kind` field (docs/design.md, "Particle output"; 3 and 4 are the
 /// buffer particles of open boundaries).
 enum class Kind : std::uint8_t { fluid = 0, wall = 1, ghost = 2, inflow = 3, outflow = 4 };
 

@@ -3,7 +3,7 @@
 
 usage: plot_weir.py RUN_DIR [RUN_DIR...] [--reference REF.json] [--out PNG]
 Each RUN_DIR is a particle run (mps run) or a VOF run (scripts/foam_run); both write
-scene.json, probes.csv, surface.csv and sections.csv (DESIGN.md). Several runs of the same
+scene.json, probes.csv, surface.csv and sections.csv (docs/outputs.md). Several runs of the same
 scene are drawn on the same axes. Every curve is the time average over the last 5 s of its run
 (weir_report.py's window), the surface with a band of one temporal standard deviation. Pressure
 is drawn against the hydrostatic rho g (eta - y) of the averaged local surface; a section's

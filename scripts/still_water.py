@@ -2,7 +2,7 @@
 """The still tank's pressure probes against rho g (h - y), with h the fluid block's top and h the
 level of the water the start lattice put there (run.json fluid_blocks[0].filled_top: the top face
 of the filled rows, mps/lattice.hpp filled_faces), for a scheme, a spacing and a block top: the
-measurement behind the still-water checks' level (README, Status, session 16).
+measurement behind the still-water checks' level (docs/validation.md, "Still water").
 
     /usr/bin/python3 scripts/still_water.py OUT_DIR [--scheme wc|semi_implicit] [--resolution DL]
                                              [--block-top Y] [--sound-speed C0] [--from T]

@@ -5,7 +5,7 @@ usage: weir_report.py RUN_DIR... [--reference REF.json] [--json]
 
 One definition for both methods: every figure is a time average over the averaging window, the
 last 5 s of the run (the steady-state criterion's window), from RUN_DIR/probes.csv and
-surface.csv (DESIGN.md's contract; mps run and foam_cases/collect.py write them).
+surface.csv (docs/outputs.md; mps run and foam_cases/collect.py write them).
   upstream depth      mean (and range) of probes.csv upstream_depth, the depth at the scene's
                       upstream station (0.5 crossing of the fluid fraction, minus the bed);
   q_in, q_out         water delivered at the inflow and leaving at the outflow per unit breadth:

@@ -76,3 +76,8 @@ set_tests_properties(foam PROPERTIES TIMEOUT 900 LABELS foam)
 # The dam break by both methods: each particle scheme against Martin & Moyce and against interFoam.
 add_test(NAME dam_break_methods COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/dam_break_methods_test.sh ${CMAKE_SOURCE_DIR} $<TARGET_FILE:mps_cli> ${CMAKE_BINARY_DIR}/test_tmp/dam_break_methods)
 set_tests_properties(dam_break_methods PROPERTIES TIMEOUT 900 LABELS foam ENVIRONMENT OMP_NUM_THREADS=1)
+
+# The documentation: every link, anchor, path and path:line in README.md and docs/, and every doc
+# heading a source comment cites, exists; README.md within 200 lines; no line narrates the
+# development. The checker first proves on fixtures that it fails on each kind of break.
+add_test(NAME doc_links COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_links.py ${CMAKE_SOURCE_DIR})

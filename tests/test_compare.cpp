@@ -1,5 +1,5 @@
 // compare/: metrics, interpolation, time averages, readers and the errors of mismatched inputs,
-// on fixtures these tests write in the format both methods write (DESIGN.md contracts).
+// on fixtures these tests write in the format both methods write (docs/design.md, "Contracts between the parts").
 #include <gtest/gtest.h>
 
 #include <algorithm>

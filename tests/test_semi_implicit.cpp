@@ -75,9 +75,9 @@ TEST(SemiImplicitHydrostatic, WaterStaysAtRest) {
 }
 
 // The same tank at half the spacing: Toyota's pair forces are stiffer there (omega ~ sqrt(p/rho0)/DL)
-// and the part of them the Poisson equation does not see is explicit; without its limit in the
-// time step (solver.cpp, step 6) this run diverged at 0.3 s near the floor (session 13, pair
-// term explicit).
+// and the part of them the Poisson equation does not see is explicit; with the pair term explicit
+// and without its limit in the time step (solver.cpp, step 6) this run diverges at 0.3 s near the
+// floor (docs/method.md, "The semi-implicit scheme").
 TEST(SemiImplicitHydrostatic, HalfSpacingStaysAtRest) {
   const auto& run = test::run_variant_once("scenes/hydrostatic.json", "hydrostatic_semi_implicit_half", [](nlohmann::json& j) {
     test::semi_implicit(j);

@@ -1,5 +1,5 @@
 #pragma once
-// run.json (DESIGN.md contract, both methods): what ran, on what, how long, and how it ended.
+// run.json (docs/design.md, "run.json"; both methods): what ran, on what, how long, and how it ended.
 #include <optional>
 #include <string>
 

@@ -1,5 +1,5 @@
 #pragma once
-// Particle snapshots in the H5Part layout (DESIGN.md): each snapshot is its own file
+// Particle snapshots in the H5Part layout (docs/design.md): each snapshot is its own file
 // particles/step_NNNNNN.h5 holding group `Step#N` (attribute TimeValue; datasets x, y, z, u, v,
 // p, n, kind, id, plus the fields the scene asks for). particles.h5 holds the root attributes
 // and an external link `Step#N` to each, and particles.xdmf lets ParaView open the series. All

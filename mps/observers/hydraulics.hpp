@@ -1,5 +1,5 @@
 #pragma once
-// The hydraulics of a channel run, from its probe rows (issue 3; foam_cases/collect.py and
+// The hydraulics of a channel run, from its probe rows (docs/method.md, "Samples and steadiness"; foam_cases/collect.py and
 // scripts/weir_report.py use the same definitions):
 //   steady      the upstream depth averaged over the last 5 s differs from its average over the
 //               5 s before by less than 0.5 mm: the mean level no longer drifts (particle noise
