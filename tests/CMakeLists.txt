@@ -79,4 +79,9 @@ set_tests_properties(dam_break_methods PROPERTIES TIMEOUT 900 LABELS foam ENVIRO
 
 # A campaign on a one-node SLURM cluster: submit, status, the dependent report, a cancelled run resumed.
 add_test(NAME slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test_tmp/slurm)
-set_tests_properties(slurm PROPERTIES TIMEOUT 2400 LABELS "foam;slurm" RUN_SERIAL FALSE)
+set_tests_properties(slurm PROPERTIES TIMEOUT 2400 LABELS "foam;slurm")
+
+# The documentation: every link, anchor, path and path:line in README.md and docs/, and every doc
+# heading a source comment cites, exists; README.md within 200 lines; no line narrates the
+# development. The checker first proves on fixtures that it fails on each kind of break.
+add_test(NAME doc_links COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_links.py ${CMAKE_SOURCE_DIR})
