@@ -85,3 +85,8 @@ set_tests_properties(slurm PROPERTIES TIMEOUT 2400 LABELS "foam;slurm")
 # heading a source comment cites, exists; README.md within 200 lines; no line narrates the
 # development. The checker first proves on fixtures that it fails on each kind of break.
 add_test(NAME doc_links COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_links.py ${CMAKE_SOURCE_DIR})
+
+# scripts/campaign check: the shipped coarse check passes, its broken variant fails with the named
+# criteria in junit.xml, baselines, bad criteria.
+add_test(NAME campaign_check COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_test.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test_tmp/campaign_check)
+set_tests_properties(campaign_check PROPERTIES TIMEOUT 1200 LABELS foam ENVIRONMENT OMP_NUM_THREADS=1)
