@@ -7,6 +7,7 @@
 #   - a baseline of the passing campaign (scripts/campaign baseline) holds against itself, a
 #     relative criterion the run does not meet fails, and a baseline of another scene hash is
 #     not compared and says so;
+#   - a run that diverges fails its criteria with its reason;
 #   - criteria with an unknown metric or a bad bound are refused, naming the metrics.
 #   check_test.sh SOURCE_DIR WORK_DIR
 set -u
@@ -85,6 +86,17 @@ PY
 "$camp" check "$work/same.json" --out "$good" --baseline "$work/other.json" > "$work/other.log" 2>&1
 check "a baseline of another scene is not compared" test $? -eq 1
 check "and says so" grep -q "NOT COMPARED: the baseline is of another scene (scene hash 0000000000000000" "$work/other.log"
+
+# ---- a diverged run fails its criteria with its reason ----------------------------------------------
+cat > "$work/soft.json" <<EOF
+{"name": "soft", "runs": [{"scene": "$src/scenes/dam_break.json", "method": "mps", "resolutions": [0.005715],
+  "variants": {"soft": {"mps.equation_of_state.sound_speed": 0.5, "mps.equation_of_state.allow_low_sound_speed": true}},
+  "accept": {"status": "completed", "collapse_height_rms": {"max": 0.03}}}]}
+EOF
+"$camp" check "$work/soft.json" --out "$work/soft" > "$work/soft.log" 2>&1
+check "a diverged run fails the check" test $? -eq 1
+check "its junit.xml names both criteria" junit "$work/soft/junit.xml" 2 2 "status = completed" "collapse_height_rms <= 0.03"
+check "with the run's reason" grep -qE "status .*FAIL: diverged, expected completed: .+" "$work/soft.log"
 
 # ---- bad criteria -------------------------------------------------------------------------------------
 relative "$work/unknown.json" '{"surface_rmse": {"max": 0.01}}'
