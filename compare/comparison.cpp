@@ -40,13 +40,16 @@ Reference read_reference(const std::string& path, const mps::Scene& scene) {
   const std::string cond = scene.sampling ? scene.sampling->reference_condition : "";
   if (cond.empty())
     throw CompareError(scene.file, "sampling.reference_condition", "the condition of " + path + " this scene reproduces (a key of its \"conditions\")");
-  if (!j.contains("conditions") || !j["conditions"].contains(cond)) {
+  if (!j.is_object() || !j.contains("conditions") || !j["conditions"].is_object() || !j["conditions"].contains(cond)) {
     std::string have;
-    if (j.contains("conditions"))
+    if (j.is_object() && j.contains("conditions") && j["conditions"].is_object())
       for (auto it = j["conditions"].begin(); it != j["conditions"].end(); ++it) have += (have.empty() ? "" : ", ") + it.key();
     throw CompareError(path, "conditions." + cond, "the condition " + scene.file + " names (the file has: " + have + ")");
   }
   const auto& c = j["conditions"][cond];
+  for (const char* k : {"upstream_depth_m", "tailwater_depth_m"})
+    if (c.is_object() && c.contains(k) && !c[k].is_number())
+      throw CompareError(path, "conditions." + cond + "." + k, "a depth in m, got " + c[k].dump());
   Reference r{j.value("source", path), path, cond, {}};
   const auto& sa = *scene.sampling;
   if (c.contains("upstream_depth_m")) {

@@ -43,7 +43,7 @@ int main(int argc, char** argv) {
     if (!a.count("--scene")) throw CompareError("(command line)", "--scene", "the scene file both runs ran");
     if (!a.count("--out")) throw CompareError("(command line)", "--out", "the directory to write the comparison to");
     if (!a.count("--mps") && !a.count("--foam")) throw CompareError("(command line)", "--mps, --foam", "at least one run directory");
-    const mps::Scene scene = mps::read_scene_file(a["--scene"]);
+    const mps::Scene scene = mps::read_scene_file(a["--scene"], {}, {false, false});  // geometry and sampling only
     if (!scene.sampling) throw CompareError(scene.file, "sampling", "a sampling block (the stations and sections to compare)");
     std::vector<compare::RunResults> runs;
     for (const char* flag : {"--mps", "--foam"})

@@ -21,29 +21,46 @@ RunInfo read_info(const std::string& dir, const mps::Scene& scene) {
   } catch (const std::exception& e) {
     throw CompareError(path, "(file)", std::string("JSON (") + e.what() + ")");
   }
+  if (!j.is_object()) throw CompareError(path, "(file)", "a JSON object, the run record");
   auto need = [&](const char* key) -> const nlohmann::json& {
     if (!j.contains(key)) throw CompareError(path, key, "a key of run.json (DESIGN.md, run.json)");
     return j.at(key);
   };
+  auto text = [&](const char* key) {
+    const auto& v = need(key);
+    if (!v.is_string()) throw CompareError(path, key, "a string, got " + v.dump());
+    return v.get<std::string>();
+  };
+  auto number = [&](const char* key) {
+    const auto& v = need(key);
+    if (!v.is_number()) throw CompareError(path, key, "a number, got " + v.dump());
+    return v.get<Real>();
+  };
   RunInfo r;
   r.dir = dir;
-  r.method = need("method").get<std::string>();
+  r.method = text("method");
   r.label = r.method;
-  r.scene = need("scene").get<std::string>();
-  r.status = need("status").get<std::string>();
-  r.reason = j.value("reason", std::string());
+  r.scene = text("scene");
+  r.status = text("status");
+  r.reason = j.contains("reason") && j["reason"].is_string() ? j["reason"].get<std::string>() : std::string();
   if (r.scene != scene.name)
     throw CompareError(path, "scene", "a run of scene \"" + scene.name + "\" (" + scene.file + "), got a run of \"" + r.scene + "\"");
+  // the same flow: a run of a changed scene under the same name is not a run of this one
+  const std::string flow = mps::flow_hash(scene);
+  if (j.contains("flow_hash") && j["flow_hash"].is_string() && j["flow_hash"].get<std::string>() != flow)
+    throw CompareError(path, "flow_hash", "a run of the flow " + scene.file + " describes (flow hash " + flow + "), got a run of \"" + r.scene +
+                                              "\" with flow hash " + j["flow_hash"].get<std::string>() +
+                                              ": the names match, the scenes do not (geometry, fluid, inflow, outflow or sampling differ)");
   if (r.status == "diverged" || r.status == "failed")
     throw CompareError(path, "status", "a completed run, got \"" + r.status + "\"" + (r.reason.empty() ? "" : " (" + r.reason + ")"));
   if (r.status == "running")
     throw CompareError(path, "status", "a completed run, got \"running\" (still running, or killed without a record)");
-  r.resolution = need("resolution").get<Real>();
-  if (j.contains("cells")) r.size = j["cells"].get<long>(), r.size_kind = "cells";
-  else r.size = need("particles").get<long>(), r.size_kind = "particles";
-  r.workers = j.contains("threads") ? j["threads"].get<int>() : j.value("ranks", 1);
-  r.wall_seconds = need("wall_seconds").get<Real>();
-  r.time_reached = need("time_reached").get<Real>();
+  r.resolution = number("resolution");
+  if (j.contains("cells")) r.size = static_cast<long>(number("cells")), r.size_kind = "cells";
+  else r.size = static_cast<long>(number("particles")), r.size_kind = "particles";
+  r.workers = j.contains("threads") ? static_cast<int>(number("threads")) : j.contains("ranks") ? static_cast<int>(number("ranks")) : 1;
+  r.wall_seconds = number("wall_seconds");
+  r.time_reached = number("time_reached");
   const nlohmann::json* steady = j.contains("steady_at") ? &j["steady_at"] : nullptr;
   if (!steady && j.contains("hydraulics") && j["hydraulics"].contains("steady_at")) steady = &j["hydraulics"]["steady_at"];
   if (steady && steady->is_number()) r.steady_at = steady->get<Real>();

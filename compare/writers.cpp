@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "compare/errors.hpp"
 #include "mps/io/atomic_file.hpp"
 #include "mps/io/h5.hpp"
 
@@ -77,7 +78,10 @@ oj metrics_json(const mps::Scene& scene, const Comparison& c, const std::optiona
 }  // namespace
 
 void write_outputs(const std::string& dir, const mps::Scene& scene, const Comparison& c, const std::optional<Snapshot>& snapshot) {
-  std::filesystem::create_directories(dir);
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir))
+    throw CompareError(dir, "--out", "a directory that can be created (" + (ec ? ec.message() : std::string("a file is in the way")) + ")");
   if (snapshot) write_snapshot(dir + "/snapshot.h5", *snapshot);
   mps::write_file_atomically(dir + "/metrics.json", metrics_json(scene, c, snapshot).dump(2) + "\n");
 

@@ -70,7 +70,7 @@ def main(out, status, reason, ranks, start_wall):
             cpu += float(ex[-1]) * int(ranks) if ex else 0.0
             flog = log
     rec = {
-        "scene": scene["name"], "scene_file": scene["file"], "scene_hash": scene["hash"],
+        "scene": scene["name"], "scene_file": scene["file"], "scene_hash": scene["hash"], "flow_hash": scene.get("flow_hash"),
         "method": "foam", "solver": "interFoam (OpenFOAM v1912, VOF)",
         "resolution": scene["foam"]["cell_size"], "resolution_kind": "base cell size (m)",
         "refinement_cell_sizes": [r["cell_size"] for r in scene["foam"].get("refinement", [])],

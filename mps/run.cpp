@@ -9,6 +9,10 @@
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
+#include <fstream>
+#include <new>
+#include <optional>
+#include <nlohmann/json.hpp>
 
 #include "mps/geometry.hpp"
 #include "mps/io/atomic_file.hpp"
@@ -50,14 +54,111 @@ std::string hms(double s) {
   return buf;
 }
 
+namespace fs = std::filesystem;
+
+std::string g6(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+/// The files and folders `mps run` writes into its directory.
+bool is_run_output(const fs::path& p) {
+  static const char* names[] = {"run.json", "scene.json", "probes.csv", "surface.csv", "sections.csv",
+                                "particles.h5", "particles.xdmf", "checkpoint.h5", "particles"};
+  const std::string n = p.filename().string();
+  if (n.size() > 4 && n.compare(n.size() - 4, 4, ".tmp") == 0) return true;
+  for (const char* k : names)
+    if (n == k) return true;
+  return false;
+}
+
+/// The scene hash and name a run directory records (run.json, else scene.json), or none.
+std::optional<std::pair<std::string, std::string>> recorded_scene(const std::string& dir) {
+  std::ifstream in(dir + "/run.json");
+  if (in) {
+    try {
+      const nlohmann::json j = nlohmann::json::parse(in);
+      return std::pair{j.value("scene_hash", std::string("?")), j.value("scene", std::string("?"))};
+    } catch (const std::exception&) {
+      return std::pair{std::string("?"), std::string("?")};
+    }
+  }
+  if (fs::exists(dir + "/scene.json")) {
+    try {
+      const Scene s = read_scene_file(dir + "/scene.json", {}, {false, false});
+      return std::pair{scene_hash(s), s.name};
+    } catch (const std::exception&) {
+      return std::pair{std::string("?"), std::string("?")};
+    }
+  }
+  return std::nullopt;
+}
+
+/// A new run's directory: created, or emptied of an earlier run of the same scene (or of any
+/// run with --replace). A directory holding another scene's run, or files that are not a run's,
+/// is refused before anything is written.
+/// Returns whether the directory is new (created here).
+bool prepare_out_dir(const std::string& dir, const Scene& scene, const std::string& hash, bool replace) {
+  std::error_code ec;
+  if (!fs::exists(dir, ec)) {
+    if (!fs::create_directories(dir, ec) && ec)
+      throw std::runtime_error("error: " + dir + ": --out: a directory that can be created (" + ec.message() + ")");
+    return true;
+  }
+  if (!fs::is_directory(dir, ec)) throw std::runtime_error("error: " + dir + ": --out: a directory, got a file");
+  if (fs::is_empty(dir, ec)) return false;
+  const auto held = recorded_scene(dir);
+  if (!held)
+    throw std::runtime_error("error: " + dir + ": --out: an empty directory or a run directory (it holds files but no run.json or scene.json; "
+                             "nothing was removed)");
+  if (held->first != hash && !replace)
+    throw std::runtime_error("error: " + dir + "/run.json: scene_hash: a run of this scene, " + scene.name + " (" + hash + ", " + scene.file +
+                             "), or an empty directory; it holds a run of " + held->second + " (" + held->first +
+                             "); give --replace to empty it first, or another --out");
+  for (const auto& e : fs::directory_iterator(dir))
+    if (replace || is_run_output(e.path())) fs::remove_all(e.path());
+  return false;
+}
+
+/// Removes a directory this run created if the run fails before its first record.
+struct RemoveUnlessStarted {
+  std::string dir;
+  bool armed = false;
+  ~RemoveUnlessStarted() {
+    std::error_code ec;
+    if (armed && std::uncaught_exceptions() > 0) fs::remove_all(dir, ec);
+  }
+};
+
+/// A killed segment's leftovers: temporary files, and snapshots after the checkpoint's last one
+/// (the continued run writes them again).
+void remove_after_checkpoint(const std::string& dir, const std::vector<SnapshotRecord>& kept) {
+  const int last = kept.empty() ? -1 : kept.back().index;
+  for (const std::string sub : {std::string(), std::string("/particles")}) {
+    if (!fs::is_directory(dir + sub)) continue;
+    for (const auto& e : fs::directory_iterator(dir + sub)) {
+      const std::string n = e.path().filename().string();
+      int index = -1;
+      const bool tmp = n.size() > 4 && n.compare(n.size() - 4, 4, ".tmp") == 0;
+      if (tmp || (std::sscanf(n.c_str(), "step_%d.h5", &index) == 1 && index > last)) fs::remove(e.path());
+    }
+  }
+}
+
 }  // namespace
 
 RunExit run(const Scene& scene, const RunOptions& opt) {
-  namespace fs = std::filesystem;
   if (opt.threads > 0) omp_set_num_threads(opt.threads);
   const int threads = omp_get_max_threads();
-  fs::create_directories(opt.out_dir);
   const std::string dir = opt.out_dir, hash = scene_hash(scene);
+  RemoveUnlessStarted created{dir};
+  if (opt.restart) {
+    if (!fs::exists(dir + "/checkpoint.h5"))
+      throw std::runtime_error("error: " + dir + "/checkpoint.h5: (file): the checkpoint of the run to continue (--restart DIR: a run directory)");
+  } else {
+    created.armed = prepare_out_dir(dir, scene, hash, opt.replace);
+  }
 
   for (const std::string& w : off_lattice_walls(scene)) std::fprintf(stderr, "warning: %s: walls: %s\n", scene.file.c_str(), w.c_str());
   Solver solver(scene, build_particles(scene));
@@ -67,6 +168,10 @@ RunExit run(const Scene& scene, const RunOptions& opt) {
   RunProgress pr;
   if (opt.restart) {
     pr = read_checkpoint(dir + "/checkpoint.h5", solver, hash);
+    if (scene.time.end < solver.clock().t)
+      throw std::runtime_error("error: (command line): --end-time: a time at or after the checkpoint's t = " + g6(solver.clock().t) + " s (" + dir +
+                               "/checkpoint.h5), got " + g6(scene.time.end));
+    remove_after_checkpoint(dir, pr.snapshots);
     probes.load(pr.probe_rows);
     channel.load_until(solver.clock().t);
   }
@@ -85,7 +190,11 @@ RunExit run(const Scene& scene, const RunOptions& opt) {
   Stopwatch clock(pr.wall_seconds, pr.cpu_seconds);
   RunStatus status;
   auto record = [&] { write_run_record(dir + "/run.json", solver, threads, clock.wall(), clock.cpu(), status); };
+  // A checkpoint is a state the run can continue from by itself: the probe, surface and section
+  // files are flushed (atomically) to the rows it records before it is written.
   auto checkpoint = [&] {
+    probes.write();
+    channel.write();
     pr.snapshots = snapshots.records();
     pr.probe_rows = probes.size();
     pr.wall_seconds = clock.wall();
@@ -93,6 +202,7 @@ RunExit run(const Scene& scene, const RunOptions& opt) {
     write_checkpoint(dir + "/checkpoint.h5", solver, pr, hash);
   };
   record();
+  created.armed = false;
 
   stop_requested = false;
   std::signal(SIGINT, on_signal);
@@ -146,8 +256,6 @@ RunExit run(const Scene& scene, const RunOptions& opt) {
       last_checkpoint = now;
     }
     if (stop_requested) {
-      probes.write();
-      channel.write();
       checkpoint();
       status.status = "stopped";
       status.reason = "interrupted by a signal; continue with: mps run --restart " + dir;
@@ -164,8 +272,6 @@ RunExit run(const Scene& scene, const RunOptions& opt) {
     }
   }
   if (snapshots.records().back().step != solver.clock().step) snapshots.write(solver);
-  probes.write();
-  channel.write();
   checkpoint();
   status.status = "completed";
   if (scene.time.stop_when_steady && status.steady_at >= 0 && !steady_before) status.reason = "stopped at steady state";

@@ -12,6 +12,7 @@ struct RunOptions {
   int threads = 0;        // 0: OpenMP's default
   bool restart = false;   // continue from out_dir/checkpoint.h5
   bool progress = false;  // a progress line on the terminal
+  bool replace = false;   // a new run may empty an out_dir that holds a run of another scene
 };
 
 /// Exit status of a run.

@@ -7,10 +7,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <set>
 #include <sstream>
+#include <unistd.h>
 
 namespace mps {
 namespace {
@@ -112,6 +114,7 @@ class Reader {
     return Reader(*v, file_, full(key));
   }
   std::optional<Reader> optional_object(const std::string& key) {
+    asked_.push_back(key);
     if (!j_.contains(key)) return std::nullopt;
     seen_.insert(key);
     return Reader(j_.at(key), file_, full(key));
@@ -131,7 +134,9 @@ class Reader {
     for (auto it = j_.begin(); it != j_.end(); ++it)
       if (!seen_.count(it.key())) {
         std::string known;
-        for (const auto& k : asked_) known += (known.empty() ? "" : ", ") + k;
+        std::set<std::string> listed;
+        for (const auto& k : asked_)
+          if (listed.insert(k).second) known += (known.empty() ? "" : ", ") + k;
         fail(full(it.key()), "unknown key (this block takes: " + known + ")");
       }
   }
@@ -209,11 +214,16 @@ Real Scene::fluid_height() const {
   return hi - lo;
 }
 
-Scene parse_scene(const json& j, const std::string& file) {
+Scene parse_scene(const json& j, const std::string& file, SceneChecks checks) {
   Scene s;
   s.file = file;
   s.effective = j;
   Reader top(j, s.file, "");
+  // A limit of one method: refused when this reading checks that method, else a warning.
+  auto limit = [&](bool enforced, const std::string& key, const std::string& expected) {
+    if (enforced) throw SceneError(file, key, expected);
+    s.warnings.push_back("warning: " + file + ": " + key + ": " + expected + " (not checked for this method)");
+  };
   s.name = top.text("name");
   s.description = top.text("description", "");
 
@@ -340,8 +350,6 @@ Scene parse_scene(const json& j, const std::string& file) {
       if (!r) return std::nullopt;
       Scene::Observers::Segment seg{r->vec2("from", any, "m"), r->vec2("to", any, "m")};
       r->finish();
-      for (auto [name, p] : {std::pair{"from", seg.wet}, {"to", seg.dry}})
-        if (!s.domain.contains(p.x, p.y)) throw SceneError(file, std::string("observers.") + key + "." + name, "a point inside the domain");
       return seg;
     };
     s.observers.surge_front = segment("surge_front");
@@ -381,7 +389,8 @@ Scene parse_scene(const json& j, const std::string& file) {
       Reader e = m.object("equation_of_state");
       (void)e.choice("type", {"tait"});
       s.mps.gamma = e.number("gamma", Range{1, 10}, "", 7.0);
-      s.mps.sound_speed = e.number("sound_speed", positive, "m/s");
+      if (e.has("sound_speed") && e.value("sound_speed", "") == "auto") s.mps.sound_speed_auto = true;  // set below, from H
+      else s.mps.sound_speed = e.number("sound_speed", positive, "m/s (or \"auto\": 10 sqrt(2 g H))");
       s.mps.allow_low_sound_speed = e.boolean("allow_low_sound_speed", false);
       s.mps.clip_negative_pressure = e.boolean("clip_negative", true);
       e.finish();
@@ -463,6 +472,11 @@ Scene parse_scene(const json& j, const std::string& file) {
       if (n != std::floor(n)) m.fail(m.full("storage_particles"), "a whole number in [0, 1e+08], got " + fmt(n));
       s.mps.storage_particles = static_cast<int>(n);
     }
+    {
+      const Real n = m.number("max_particles", Range{1, 1e12}, "(a whole number: fluid, wall, ghost and pool particles)", Real(s.mps.max_particles));
+      if (n != std::floor(n)) m.fail(m.full("max_particles"), "a whole number in [1, 1e+12], got " + fmt(n));
+      s.mps.max_particles = static_cast<long>(n);
+    }
     m.finish();
   }
   if (auto f = top.optional_object("foam")) {
@@ -511,10 +525,10 @@ Scene parse_scene(const json& j, const std::string& file) {
     if (c.weir_height > 0 && over_crest > c.weir_height)
       s.fluid_blocks.push_back(Box{{0, c.weir_height}, {c.crest_length, over_crest}});
     if (c.weir_height > 0 && c.weir_height < t)
-      top.fail("channel.weir.height", "a weir at least " + fmt(t) + " m high (1 wall + " + std::to_string(s.ghost_layers()) +
+      limit(checks.mps, "channel.weir.height", "a weir at least " + fmt(t) + " m high (1 wall + " + std::to_string(s.ghost_layers()) +
                                           " ghost layers of DL = " + fmt(s.mps.DL) + " m), got " + fmt(c.weir_height));
     if (c.weir_height > 0 && c.crest_length < t)
-      top.fail("channel.weir.crest_length", "a crest at least " + fmt(t) + " m long (1 wall + " + std::to_string(s.ghost_layers()) +
+      limit(checks.mps, "channel.weir.crest_length", "a crest at least " + fmt(t) + " m long (1 wall + " + std::to_string(s.ghost_layers()) +
                                                 " ghost layers of DL = " + fmt(s.mps.DL) + " m), got " + fmt(c.crest_length));
   }
   s.particle_domain = s.domain;
@@ -531,10 +545,10 @@ Scene parse_scene(const json& j, const std::string& file) {
   if (s.foam) {
     const Real span = std::min(s.domain.width(), s.domain.height());
     if (s.foam->cell_size > span / 4)
-      top.fail("foam.cell_size", "at most a quarter of the section, " + fmt(span / 4) + " m, got " + fmt(s.foam->cell_size));
+      limit(checks.foam, "foam.cell_size", "at most a quarter of the section, " + fmt(span / 4) + " m, got " + fmt(s.foam->cell_size));
     for (std::size_t k = 0; k < s.foam->refinement.size(); ++k)
       if (!overlap(s.foam->refinement[k].box, s.domain))
-        top.fail("foam.refinement[" + std::to_string(k) + "]", "a box that overlaps the domain " + box_text(s.domain) + ", got " + box_text(s.foam->refinement[k].box));
+        limit(checks.foam, "foam.refinement[" + std::to_string(k) + "]", "a box that overlaps the domain " + box_text(s.domain) + ", got " + box_text(s.foam->refinement[k].box));
   }
 
   // ---- cross-checks: geometry against the domain and the resolution -------------------------
@@ -544,7 +558,7 @@ Scene parse_scene(const json& j, const std::string& file) {
     const std::string key = "geometry.fluid[" + std::to_string(i) + "]";
     if (!inside(b, s.domain)) throw SceneError(file, key, "a rectangle inside the domain " + box_text(s.domain) + ", got " + box_text(b));
     if (b.width() < DL || b.height() < DL)
-      throw SceneError(file, key, "at least one particle spacing DL = " + fmt(DL) + " m wide and high, got " + box_text(b));
+      limit(checks.mps, key, "at least one particle spacing DL = " + fmt(DL) + " m wide and high, got " + box_text(b));
     for (std::size_t k = 0; k < s.walls.size(); ++k)
       if (overlap(b, s.walls[k]))
         throw SceneError(file, key, "no overlap with geometry.walls[" + std::to_string(k) + "] " + box_text(s.walls[k]) + ", got " + box_text(b));
@@ -555,33 +569,97 @@ Scene parse_scene(const json& j, const std::string& file) {
     const std::string key = "geometry.walls[" + std::to_string(k) + "]";
     if (!inside(b, s.domain)) throw SceneError(file, key, "a rectangle inside the domain " + box_text(s.domain) + ", got " + box_text(b));
     if (std::min(b.width(), b.height()) < thickness * (1 - 1e-9))
-      throw SceneError(file, key, "a wall at least " + fmt(thickness) + " m thick (1 wall + " + std::to_string(s.ghost_layers()) +
+      limit(checks.mps, key, "a wall at least " + fmt(thickness) + " m thick (1 wall + " + std::to_string(s.ghost_layers()) +
                                       " ghost layers of DL = " + fmt(DL) + " m for re = " + fmt(s.mps.re_over_DL) + " DL), got " + box_text(b));
   }
   if (s.output.nu_t && !s.mps.turbulence.enabled)
     throw SceneError(file, "output.extra_fields", "\"nu_t\" only with mps.turbulence (a scene without a turbulence model has no eddy viscosity)");
+  // observer segments against the domain (a channel's is derived above, after they were read)
+  for (auto [key, seg] : {std::pair{"surge_front", &s.observers.surge_front}, {"column_height", &s.observers.column_height}})
+    if (*seg)
+      for (auto [name, p] : {std::pair{"from", (*seg)->wet}, {"to", (*seg)->dry}})
+        if (!s.domain.contains(p.x, p.y))
+          throw SceneError(file, std::string("observers.") + key + "." + name, "a point inside the domain " + box_text(s.domain) + ", got [" +
+                                                                                   fmt(p.x) + ", " + fmt(p.y) + "]");
   for (std::size_t k = 0; k < s.observers.pressure_points.size(); ++k)
     if (!s.domain.contains(s.observers.pressure_points[k].x, s.observers.pressure_points[k].y))
       throw SceneError(file, "observers.pressure.points[" + std::to_string(k) + "]", "a point inside the domain " + box_text(s.domain));
   // c0 must keep the flow weakly compressible: c0 >= 10 sqrt(2 g H) (Mach <= 0.1).
   const Real g = std::hypot(s.gravity.x, s.gravity.y);
   const Real u_est = std::sqrt(2 * g * s.fluid_height());
+  if (s.mps.sound_speed_auto) s.mps.sound_speed = std::ceil(1000 * 10 * u_est) / 1000;  // to the mm/s above the limit
   if (s.mps.scheme == PressureScheme::weakly_compressible && !s.mps.allow_low_sound_speed && s.mps.sound_speed < 10 * u_est)
-    throw SceneError(file, "mps.equation_of_state.sound_speed",
+    limit(checks.mps, "mps.equation_of_state.sound_speed",
                      "at least 10 sqrt(2 g H) = " + fmt(10 * u_est) + " m/s for the fluid height H = " + fmt(s.fluid_height()) +
                          " m (or set allow_low_sound_speed), got " + fmt(s.mps.sound_speed));
+
+  // ---- the size guard: what the run would allocate, before it does -------------------------
+  const SizeEstimate size = estimate_size(s);
+  if (!(size.particles() <= s.mps.max_particles))
+    limit(checks.mps, "mps.max_particles",
+          "at least the particles the scene builds, about " + fmt(size.particles()) + " (fluid " + fmt(size.fluid) + ", wall and ghost " +
+              fmt(size.wall) + ", storage pool " + fmt(size.pool) + " at mps.resolution = " + fmt(DL) + " m in the domain " +
+              box_text(s.particle_domain) + "; about " + fmt(size.mps_bytes / 1e9) + " GB), got " + std::to_string(s.mps.max_particles) +
+              (top.has("mps") && j["mps"].contains("max_particles") ? "" : " (the default)"));
+  if (!(size.grid_cells <= 1e9))
+    limit(checks.mps, "mps.resolution", "a spacing whose neighbour search grid has at most 1e9 cells over the domain " + box_text(s.particle_domain) +
+                                            ", got " + fmt(size.grid_cells) + " cells at " + fmt(DL) + " m");
   return s;
 }
 
-Scene read_scene_file(const std::string& path, const SceneOverrides& overrides) {
-  std::ifstream in(path);
-  if (!in) throw SceneError(path, "(file)", "a readable JSON scene file");
-  json j;
+namespace {
+
+/// Parses a scene's JSON, naming the key of a duplicate (an error: JSON leaves it to the reader
+/// which one wins) or of a number out of the range of a double.
+json parse_scene_json(std::istream& in, const std::string& path) {
+  std::vector<std::string> where;           // the dotted key of each open object and array
+  std::vector<std::set<std::string>> keys;  // the keys each open object has given
+  std::vector<bool> is_array;
+  std::string last;                         // the dotted key of the value being read
+  auto dotted = [&](const std::string& k) { return where.empty() || where.back().empty() ? k : where.back() + "." + k; };
+  const json::parser_callback_t cb = [&](int, json::parse_event_t ev, json& parsed) {
+    switch (ev) {
+      case json::parse_event_t::object_start:
+      case json::parse_event_t::array_start:
+        where.push_back(where.empty() ? std::string() : last);
+        keys.emplace_back();
+        is_array.push_back(ev == json::parse_event_t::array_start);
+        break;
+      case json::parse_event_t::object_end:
+      case json::parse_event_t::array_end:
+        where.pop_back();
+        keys.pop_back();
+        is_array.pop_back();
+        break;
+      case json::parse_event_t::key: {
+        const std::string k = parsed.get<std::string>();
+        last = dotted(k);
+        if (!keys.back().insert(k).second) throw SceneError(path, last, "a key given once in its block, got it twice");
+        break;
+      }
+      case json::parse_event_t::value:
+        break;
+    }
+    if (ev == json::parse_event_t::array_start || (!is_array.empty() && is_array.back())) last = where.back() + "[]";
+    return true;
+  };
   try {
-    j = json::parse(in);
-  } catch (const json::parse_error& e) {
+    return json::parse(in, cb);
+  } catch (const json::out_of_range& e) {  // a number beyond the range of a double
+    throw SceneError(path, last.empty() ? "(file)" : last, std::string("a finite number (") + e.what() + ")");
+  } catch (const json::exception& e) {
     throw SceneError(path, "(file)", std::string("valid JSON (") + e.what() + ")");
   }
+}
+
+}  // namespace
+
+Scene read_scene_file(const std::string& path, const SceneOverrides& overrides, SceneChecks checks) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw SceneError(path, "(file)", "a readable JSON scene file, got a directory");
+  std::ifstream in(path);
+  if (!in) throw SceneError(path, "(file)", "a readable JSON scene file");
+  json j = parse_scene_json(in, path);
   if (j.is_object()) {
     if (overrides.resolution) {
       if (!j.contains("mps") || !j["mps"].is_object()) j["mps"] = json::object();
@@ -604,14 +682,11 @@ Scene read_scene_file(const std::string& path, const SceneOverrides& overrides) 
       j["time"]["end"] = *overrides.end_time;
     }
   }
-  return parse_scene(j, path);
+  return parse_scene(j, path, checks);
 }
 
-std::string scene_hash(const Scene& scene) {
-  // the end time is how far to run, not what is run: a continued run may extend it
-  nlohmann::json j = scene.effective;
-  if (j.contains("time") && j["time"].is_object()) j["time"].erase("end");
-  const std::string text = j.dump();
+namespace {
+std::string fnv1a(const std::string& text) {
   std::uint64_t h = 1469598103934665603ull;
   for (const unsigned char c : text) {
     h ^= c;
@@ -620,6 +695,68 @@ std::string scene_hash(const Scene& scene) {
   char buf[17];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
   return buf;
+}
+}  // namespace
+
+std::string scene_hash(const Scene& scene) {
+  // the end time is how far to run, not what is run: a continued run may extend it
+  nlohmann::json j = scene.effective;
+  if (j.contains("time") && j["time"].is_object()) j["time"].erase("end");
+  return fnv1a(j.dump());
+}
+
+std::string flow_hash(const Scene& scene) {
+  nlohmann::json j = scene.effective;
+  if (j.is_object())
+    for (const char* k : {"mps", "foam", "time", "output", "description"}) j.erase(k);
+  return fnv1a(j.dump());
+}
+
+SizeEstimate estimate_size(const Scene& s) {
+  SizeEstimate e;
+  const StartLattice lat = s.start_lattice();
+  const double cell = lat.dx() * lat.dy();
+  for (const Box& b : s.fluid_blocks) e.fluid += double(b.width()) * b.height() / cell;
+  // wall and ghost particles: the layers of (1 + ghost layers) DL along each solid's faces
+  const double thickness = (s.ghost_layers() + 1) * double(s.mps.DL);
+  for (const Box& b : s.particle_walls)
+    e.wall += std::min(double(b.width()) * b.height(), 2 * (double(b.width()) + b.height()) * thickness) / cell;
+  if (s.inflow) e.pool = s.mps.storage_particles;
+  // neighbour lists: a fixed capacity per particle (solver.cpp), fluid-fluid and fluid-wall for
+  // the fluid and pool, wall-wall and wall-fluid for the walls
+  const double skin = s.mps.scheme == PressureScheme::semi_implicit ? 0.5 : 0.2;
+  const double capacity = lattice_neighbour_count(s.mps.re_over_DL + skin, 1) + 32;
+  const double lists = 2 * (capacity + 1) * 4;
+  const double moving = 10 * 8 + (s.mps.turbulence.enabled ? 4 * 8 : 0) + 6 + 16 + 13 + 16 + lists +
+                        (s.mps.scheme == PressureScheme::semi_implicit ? 33 + capacity * 12 + 6 * 8 : 0);
+  const double fixed = 5 * 8 + 11 + 8 + lists;
+  const double snapshot = 7 * 8 + 5;  // the arrays a snapshot gathers
+  const Box& d = s.particle_domain;
+  const double h = s.re() + skin * s.mps.DL, margin = 2 * (s.ghost_layers() + 2) * double(s.mps.DL);
+  e.grid_cells = 2 * std::ceil((double(d.width()) + margin) / h + 1) * std::ceil((double(d.height()) + margin) / h + 1);
+  e.mps_bytes = (e.fluid + e.pool) * (moving + snapshot) + e.wall * (fixed + snapshot) + e.grid_cells * 8;
+  if (s.foam) {
+    const double c = s.foam->cell_size;
+    e.foam_cells = double(s.domain.width()) * s.domain.height() / (c * c);
+    for (const auto& r : s.foam->refinement) {
+      const double w = std::min(r.box.max.x, s.domain.max.x) - std::max(r.box.min.x, s.domain.min.x);
+      const double ht = std::min(r.box.max.y, s.domain.max.y) - std::max(r.box.min.y, s.domain.min.y);
+      if (w > 0 && ht > 0) e.foam_cells += w * ht * (1 / (r.cell_size * r.cell_size) - 1 / (c * c));
+    }
+    e.foam_bytes = 2e3 * e.foam_cells;  // about 2 kB a cell: interFoam's fields and mesh, one cell thick
+  }
+  return e;
+}
+
+double available_memory() {
+  std::ifstream in("/proc/meminfo");
+  std::string key;
+  double kb = 0;
+  std::string unit;
+  while (in >> key >> kb >> unit)
+    if (key == "MemAvailable:") return kb * 1024;
+  const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGE_SIZE);
+  return pages > 0 && page > 0 ? double(pages) * page : 0;
 }
 
 }  // namespace mps
@@ -633,6 +770,7 @@ nlohmann::ordered_json resolved_json(const Scene& s) {
   j["file"] = s.file;
   j["name"] = s.name;
   j["hash"] = scene_hash(s);
+  j["flow_hash"] = flow_hash(s);
   j["gravity"] = {s.gravity.x, s.gravity.y};
   j["gravity_ramp_time"] = s.gravity_ramp_time;
   j["fluid"] = {{"density", s.fluid.density}, {"kinematic_viscosity", s.fluid.kinematic_viscosity}};

@@ -201,7 +201,13 @@ struct Scene {
     Real max_density_ratio = 1.3; // n / n0 above this is a blow-up
     Real checkpoint_interval = 300;  // wall-clock seconds between checkpoints
     int storage_particles = 10000;   // the pool that outflow fills and inflow draws from
+    long max_particles = 2000000;    // fluid + wall + ghost + pool particles a scene may build
+    bool sound_speed_auto = false;   // sound_speed "auto": c0 = 10 sqrt(2 g H), the least it may be
   } mps;
+
+  /// Checks of a method this reading does not run, reported instead of refused
+  /// ("warning: <file>: <key>: <expected>").
+  std::vector<std::string> warnings;
 
   nlohmann::json effective;  // the scene as run (with command-line overrides)
 
@@ -211,6 +217,28 @@ struct Scene {
   Real fluid_height() const; // H for the velocity estimate sqrt(2 g H)
 };
 
+/// Which method's limits a reading enforces: a VOF run does not refuse a scene for a particle
+/// limit (the sound speed, the spacing), nor a particle run for a mesh limit; the other
+/// method's limits become warnings. Malformed keys are errors for every reading.
+struct SceneChecks {
+  bool mps = true;
+  bool foam = true;
+};
+
+/// The size of a scene before anything is allocated: particles from the geometry and the
+/// spacing, the memory they and their neighbour lists take, and the VOF mesh's cells.
+struct SizeEstimate {
+  double fluid = 0, wall = 0, pool = 0;  // particles
+  double particles() const { return fluid + wall + pool; }
+  double grid_cells = 0;                 // cells of the neighbour search grids
+  double mps_bytes = 0;
+  double foam_cells = 0, foam_bytes = 0;  // 0 without a foam block
+};
+SizeEstimate estimate_size(const Scene& scene);
+/// The memory the machine has for a new process (MemAvailable of /proc/meminfo, else the
+/// physical memory), in bytes; 0 if unknown.
+double available_memory();
+
 /// Command-line values that replace scene values before validation.
 struct SceneOverrides {
   std::optional<Real> resolution;  // --resolution -> mps.resolution
@@ -218,8 +246,8 @@ struct SceneOverrides {
   std::optional<Real> cell_size;   // --cell-size -> foam.cell_size (refinement scaled alike)
 };
 
-Scene read_scene_file(const std::string& path, const SceneOverrides& overrides = {});
-Scene parse_scene(const nlohmann::json& j, const std::string& file);
+Scene read_scene_file(const std::string& path, const SceneOverrides& overrides = {}, SceneChecks checks = {});
+Scene parse_scene(const nlohmann::json& j, const std::string& file, SceneChecks checks = {});
 
 /// The scene as both methods use it, every default filled in and the derived geometry
 /// (domain, walls, fluid blocks) spelled out: what `mps scene FILE` prints for foam_cases/.
@@ -227,5 +255,9 @@ nlohmann::ordered_json resolved_json(const Scene& scene);
 
 /// A stable 64-bit FNV-1a hash of the effective scene, as hex.
 std::string scene_hash(const Scene& scene);
+/// The hash of the flow a scene describes, the same for both methods and every resolution:
+/// the effective scene without its method blocks (mps, foam), time, output and description.
+/// compare refuses runs whose flow hash is not the scene's.
+std::string flow_hash(const Scene& scene);
 
 }  // namespace mps

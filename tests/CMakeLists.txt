@@ -77,3 +77,9 @@ set_tests_properties(still_water_level PROPERTIES TIMEOUT 300 ENVIRONMENT OMP_NU
 # The VOF reference: meshes of every shipped scene, a coarse weir run, two ranks, bad input.
 add_test(NAME foam COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/foam_test.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test_tmp/foam)
 set_tests_properties(foam PROPERTIES TIMEOUT 900 LABELS foam)
+
+# SIGKILL after a periodic checkpoint at 10 seeded moments, closed tank and open channel: each
+# continued run ends bit for bit as the uninterrupted one.
+add_test(NAME kill_restart COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/kill_restart_test.py $<TARGET_FILE:mps_cli> ${CMAKE_SOURCE_DIR}
+         ${CMAKE_BINARY_DIR}/test_tmp/kill_restart)
+set_tests_properties(kill_restart PROPERTIES TIMEOUT 600 ENVIRONMENT OMP_NUM_THREADS=1)

@@ -68,7 +68,11 @@ rc=$?
 check "SIGTERM exits 3" test $rc -eq 3
 check "run.json says stopped" grep -q '"status": "stopped"' "$work/term/run.json"
 check "stopped run has a checkpoint" test -s "$work/term/checkpoint.h5"
-"$mps" run --restart "$work/term" --end-time 0.01 >/dev/null 2>&1
+t_stop=$(/usr/bin/python3 -c "import json, sys; print(json.load(open(sys.argv[1]))['time_reached'])" "$work/term/run.json")
+expect_error "restart ending before its checkpoint" "^error: \(command line\): --end-time: a time at or after the checkpoint's t = " \
+  "$mps" run --restart "$work/term" --end-time "$(/usr/bin/python3 -c "print($t_stop / 2)")"
+check "refused restart left the run stopped" grep -q '"status": "stopped"' "$work/term/run.json"
+"$mps" run --restart "$work/term" --end-time "$(/usr/bin/python3 -c "print($t_stop + 0.005)")" >/dev/null 2>&1
 check "stopped run continues" grep -q '"status": "completed"' "$work/term/run.json"
 
 # SIGKILL mid-run: every file left is whole (snapshots readable through particles.h5), and the

@@ -17,6 +17,7 @@ void write_run_record(const std::string& path, const Solver& solver, int threads
   j["scene"] = s.name;
   j["scene_file"] = s.file;
   j["scene_hash"] = scene_hash(s);
+  j["flow_hash"] = flow_hash(s);
   j["method"] = "mps";
   j["resolution"] = s.mps.DL;
   j["resolution_kind"] = "particle spacing DL (m)";
