@@ -601,9 +601,9 @@ Scene parse_scene(const json& j, const std::string& file, SceneChecks checks) {
               fmt(size.wall) + ", storage pool " + fmt(size.pool) + " at mps.resolution = " + fmt(DL) + " m in the domain " +
               box_text(s.particle_domain) + "; about " + fmt(size.mps_bytes / 1e9) + " GB), got " + std::to_string(s.mps.max_particles) +
               (top.has("mps") && j["mps"].contains("max_particles") ? "" : " (the default)"));
-  if (!(size.grid_cells <= 1e9))
-    limit(checks.mps, "mps.resolution", "a spacing whose neighbour search grid has at most 1e9 cells over the domain " + box_text(s.particle_domain) +
-                                            ", got " + fmt(size.grid_cells) + " cells at " + fmt(DL) + " m");
+  if (!(size.grid_cells / 2 < 2147483647.0))  // the neighbour search grid indexes its cells with int
+    limit(checks.mps, "mps.resolution", "a spacing whose neighbour search grid has fewer than 2^31 cells over the domain " + box_text(s.particle_domain) +
+                                            ", got " + fmt(size.grid_cells / 2) + " cells at " + fmt(DL) + " m");
   return s;
 }
 

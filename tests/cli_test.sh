@@ -15,6 +15,28 @@ expect_error "missing scene" "^error: $work/none.json: \(file\): a readable JSON
 printf '{"name": "x", "gravity": [0, -9.81], "fluid": {"density": -1}}' > "$work/bad.json"
 expect_error "bad scene" "^error: $work/bad.json: fluid.density: a number > 0 kg/m\^3, got -1" "$mps" run "$work/bad.json" --out "$work/x"
 check "bad scene wrote nothing" test ! -e "$work/x"
+expect_error "a directory as the scene" "^error: $work: \(file\): a readable JSON scene file, got a directory" "$mps" run "$work" --out "$work/x"
+expect_error "--threads 0" "^error: \(command line\): --threads: a whole number in \[1, [0-9]+\] \(the [0-9]+ processors" "$mps" run "$src/scenes/dam_break.json" --out "$work/x" --threads 0
+expect_error "--threads 1000" "^error: \(command line\): --threads: a whole number in \[1, [0-9]+\]" "$mps" run "$src/scenes/dam_break.json" --out "$work/x" --threads 1000
+expect_error "--out twice" "^error: \(command line\): --out: given once, got it twice" "$mps" run "$src/scenes/dam_break.json" --out "$work/x" --out "$work/y"
+check "--out twice wrote nothing" test ! -e "$work/x" -a ! -e "$work/y"
+touch "$work/a_file"
+expect_error "an --out that cannot be created" "^error: $work/a_file/run: --out: a directory that can be created" "$mps" run "$src/scenes/dam_break.json" --out "$work/a_file/run" --resolution 0.00381 --end-time 0.002
+# the size guard: refused before anything is allocated or written, the estimate printed by `mps scene`
+expect_error "a spacing of 1e-6 m" "^error: .*dam_break.json: mps.max_particles: at least the particles the scene builds, about 6.5[0-9]*e\+09" "$mps" run "$src/scenes/dam_break.json" --out "$work/x" --resolution 1e-6
+check "the size guard wrote nothing" test ! -e "$work/x"
+check "mps scene prints the estimate" /usr/bin/python3 -c '
+import json, subprocess, sys
+e = json.loads(subprocess.run([sys.argv[1], "scene", sys.argv[2]], capture_output=True, check=True).stdout)["estimate"]
+sys.exit(0 if e["particles"] > 0 and e["mps_memory_bytes"] > 0 and e["foam_cells"] > 0 and e["max_particles"] == 2000000 else 1)' "$mps" "$src/scenes/dam_break.json"
+/usr/bin/python3 - "$src/scenes/dam_break.json" "$work/huge.json" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1])); s["mps"]["max_particles"] = 1e12
+json.dump(s, open(sys.argv[2], "w"))
+PY
+expect_error "more memory than the machine has" "^error: $work/huge.json: mps.resolution: a run that fits the memory available, .* GB \(/proc/meminfo MemAvailable\), got an estimate of" \
+  "$mps" run "$work/huge.json" --out "$work/x" --resolution 5e-6
+check "the memory guard wrote nothing" test ! -e "$work/x"
 
 # a short run: the outputs of the contract
 "$mps" run "$src/scenes/dam_break.json" --out "$work/run" --resolution 0.00381 --end-time 0.02 >/dev/null 2>&1
@@ -25,6 +47,26 @@ done
 check "run.json completed" grep -q '"status": "completed"' "$work/run/run.json"
 check "no temporary files left" test -z "$(find "$work/run" -name '*.tmp')"
 check "quiet without a terminal" test -z "$("$mps" run "$src/scenes/dam_break.json" --out "$work/quiet" --resolution 0.00381 --end-time 0.005 2>&1)"
+
+# --out holding a run: of another scene refused (nothing touched) unless --replace; of the same
+# scene started afresh, no file of the earlier run left
+cp -r "$work/run" "$work/reuse"
+"$mps" run "$src/scenes/dam_break.json" --out "$work/reuse" --resolution 0.00381 --end-time 0.045 >/dev/null 2>&1
+check "same scene into its own directory: exits 0" test $? -eq 0
+check "same scene: only the new run's snapshots" test "$(ls "$work/reuse/particles" | wc -l)" -eq 4
+"$mps" run "$src/scenes/dam_break.json" --out "$work/reuse" --resolution 0.00381 --end-time 0.005 >/dev/null 2>&1
+check "same scene, shorter: no snapshot of the earlier run left" test "$(ls "$work/reuse/particles" | wc -l)" -eq 2
+cp "$work/reuse/probes.csv" "$work/reuse_probes.csv"
+expect_error "--out holding another scene's run" "^error: $work/reuse/run.json: scene_hash: a run of this scene, hydrostatic \([0-9a-f]{16}, .*\), or an empty directory; it holds a run of dam_break \([0-9a-f]{16}\); give --replace" \
+  "$mps" run "$src/scenes/hydrostatic.json" --out "$work/reuse" --end-time 0.005
+check "refused reuse touched nothing" cmp -s "$work/reuse/probes.csv" "$work/reuse_probes.csv"
+"$mps" run "$src/scenes/hydrostatic.json" --out "$work/reuse" --end-time 0.005 --replace >/dev/null 2>&1
+check "--replace: exits 0" test $? -eq 0
+check "--replace: the new scene's run" grep -q '"scene": "hydrostatic"' "$work/reuse/run.json"
+check "--replace: only its snapshots" test "$(ls "$work/reuse/particles" | wc -l)" -eq 2
+mkdir -p "$work/notes" && echo keep > "$work/notes/notes.txt"
+expect_error "--out holding files that are not a run" "^error: $work/notes: --out: an empty directory or a run directory" "$mps" run "$src/scenes/dam_break.json" --out "$work/notes" --resolution 0.00381 --end-time 0.002 --replace
+check "nothing removed from it" test -s "$work/notes/notes.txt"
 
 # restart from the CLI continues and completes
 "$mps" run --restart "$work/run" --end-time 0.03 >/dev/null 2>&1

@@ -31,7 +31,28 @@ check "coarse run exits 0" test $? -eq 0
 
 expect_error "a run of another scene" "^error: .*/mps/run.json: scene: a run of scene \"weir_modular\"" "$cmp" --scene "$src/scenes/weir_modular.json" --mps "$work/mps" --out "$work/none"
 expect_error "a particle run given as VOF" "^error: $work/mps/run.json: method: \"foam\" \(given with --foam\), got \"mps\"" "$cmp" --scene "$work/weir.json" --foam "$work/mps" --out "$work/none"
+# a changed scene under the same name (another weir height, twice the discharge) is not this run's
+$py - "$work/weir.json" "$work/changed.json" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1])); s["channel"]["weir"]["height"] = 0.1; s["inflow"]["discharge"] *= 2
+json.dump(s, open(sys.argv[2], "w"), indent=1)
+PY
+expect_error "a run of a changed scene of the same name" "^error: $work/mps/run.json: flow_hash: a run of the flow .*changed.json describes .* the names match, the scenes do not" \
+  "$cmp" --scene "$work/changed.json" --mps "$work/mps" --out "$work/none"
+# malformed inputs name the file and the key (not a raw exception)
+cp -r "$work/mps" "$work/typo"
+$py -c 'import json, sys; p = sys.argv[1] + "/run.json"; j = json.load(open(p)); j["method"] = 1; json.dump(j, open(p, "w"))' "$work/typo"
+expect_error "run.json with a key of the wrong type" "^error: $work/typo/run.json: method: a string, got 1" "$cmp" --scene "$work/weir.json" --mps "$work/typo" --out "$work/none"
+echo '{"conditions": {"free": {"upstream_depth_m": "deep"}}}' > "$work/bad_ref.json"
+expect_error "reference with a depth that is not a number" "^error: $work/bad_ref.json: conditions.free.upstream_depth_m: a depth in m, got \"deep\"" \
+  "$cmp" --scene "$work/weir.json" --mps "$work/mps" --reference "$work/bad_ref.json" --out "$work/none"
+echo '[1, 2]' > "$work/list_ref.json"
+expect_error "reference that is not an object" "^error: $work/list_ref.json: conditions.free: the condition" \
+  "$cmp" --scene "$work/weir.json" --mps "$work/mps" --reference "$work/list_ref.json" --out "$work/none"
 check "nothing written on error" test ! -e "$work/none"
+touch "$work/a_file"
+expect_error "an --out that cannot be created" "^error: $work/a_file/cmp: --out: a directory that can be created" \
+  "$cmp" --scene "$work/weir.json" --mps "$work/mps" --out "$work/a_file/cmp"
 
 "$cmp" --scene "$work/weir.json" --mps "$work/mps" --reference "$ref" --out "$work/cmp" > "$work/cmp.log" 2>&1
 check "compare exits 0" test $? -eq 0

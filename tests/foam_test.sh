@@ -26,6 +26,16 @@ expect_error "bad --cell-size" "^error: \(command line\): --cell-size: a number 
 mkdir -p "$work/bin" && ln -sf "$(command -v dirname)" "$work/bin/dirname"
 expect_error "missing gmsh names its package" "^error: gmsh: not installed \(Debian package gmsh" env PATH="$work/bin" /bin/bash "$run" "$src/scenes/weir_free.json" --out "$work/none5"
 
+# a particle limit does not stop a VOF run: the sound speed below 10 sqrt(2 g H) of a deeper pool
+$py - "$src/scenes/weir_free.json" "$work/q40.json" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1])); s["inflow"]["discharge"] = 0.040; s["inflow"]["initial_depth"] = 0.21
+json.dump(s, open(sys.argv[2], "w"))
+PY
+"$run" "$work/q40.json" --out "$work/q40" --mesh-only --cell-size 0.04 > "$work/q40.log" 2>&1
+check "particle limit: the VOF case meshes" test $? -eq 0
+check "particle limit: a warning naming the key" grep -q "^warning: .*q40.json: mps.equation_of_state.sound_speed: at least 10 sqrt(2 g H)" "$work/q40.log"
+
 # ---- every shipped scene with a foam block meshes as planned and passes checkMesh ------------------
 for s in dam_break weir_free weir_modular weir_submerged; do
   "$run" "$src/scenes/$s.json" --out "$work/mesh_$s" --mesh-only > /dev/null 2>&1
