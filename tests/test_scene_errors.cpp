@@ -170,6 +170,15 @@ const BadScene weir_cases[] = {
     {"unknown turbulence closure", [](json& j) { j["mps"]["turbulence"]["model"] = "k_epsilon"; }, "mps.turbulence.model", "one of \"les_sps\""},
     {"nu_t without turbulence", [](json& j) { j["mps"].erase("turbulence"); j["output"] = {{"extra_fields", {"nu_t"}}}; }, "output.extra_fields",
      "\"nu_t\" only with mps.turbulence"},
+    // the size guard: refused with the estimate before anything is allocated
+    {"a pool of 1e8 particles", [](json& j) { j["mps"]["storage_particles"] = 1e8; }, "mps.max_particles",
+     "storage pool 1e+08 at mps.resolution = 0.00475 m"},
+    {"a channel 1e300 m long", [](json& j) { j["channel"]["downstream_length"] = 1e300; }, "mps.max_particles",
+     "in the domain [-1.026, -0.019] .. [1e+300, 0.3]"},
+    {"a spacing of 1e-6 m", [](json& j) { j["mps"]["resolution"] = 1e-6; }, "mps.max_particles", "got 2000000 (the default)"},
+    {"max_particles not whole", [](json& j) { j["mps"]["max_particles"] = 1.5; }, "mps.max_particles", "a whole number in [1, 1e+12], got 1.5"},
+    {"observer segment outside the derived domain", [](json& j) { j["observers"] = {{"surge_front", {{"from", {-1.5, 0.01}}, {"to", {0.5, 0.01}}}}}; },
+     "observers.surge_front.from", "a point inside the domain [-1, -0.019] .. [0.876, 0.3], got [-1.5, 0.01]"},
 };
 
 class WeirSceneErrors : public ::testing::TestWithParam<BadScene> {};
@@ -244,6 +253,113 @@ TEST(SceneFile, OverridesAreValidatedToo) {
   } catch (const SceneError& e) {
     EXPECT_NE(std::string(e.what()).find("geometry.walls[0]: a wall at least 0.08 m thick"), std::string::npos) << e.what();
   }
+}
+
+/// The error line read_scene_file gives for a file holding `text`.
+std::string file_error(const std::string& name, const std::string& text) {
+  const std::string path = test::scratch_dir("scene_file_text") + "/" + name;
+  std::ofstream(path) << text;
+  try {
+    read_scene_file(path);
+  } catch (const SceneError& e) {
+    const std::string m = e.what();
+    return m.rfind("error: " + path + ": ", 0) == 0 ? m.substr(("error: " + path + ": ").size()) : m;
+  } catch (const std::exception& e) {
+    return std::string("(not a scene error) ") + e.what();
+  }
+  return "(accepted)";
+}
+
+TEST(SceneFile, DuplicateKeysAreAnError) {
+  std::string text = base_scene().dump(1);
+  const std::string once = "\"density\": 1000.0";
+  ASSERT_NE(text.find(once), std::string::npos);
+  text.replace(text.find(once), once.size(), once + ", \"density\": 900.0");
+  EXPECT_EQ(file_error("duplicate.json", text), "fluid.density: a key given once in its block, got it twice");
+  // the same key in two blocks is not a duplicate
+  EXPECT_EQ(file_error("twice_in_two_blocks.json", base_scene().dump(1)), "(accepted)");
+}
+
+TEST(SceneFile, ANumberBeyondADoubleNamesItsKey) {
+  std::string text = base_scene().dump(1);
+  const std::string v = "\"density\": 1000.0";
+  text.replace(text.find(v), v.size(), "\"density\": 1e400");
+  const std::string e = file_error("overflow.json", text);
+  EXPECT_EQ(e.rfind("fluid.density: a finite number (", 0), 0u) << e;
+}
+
+TEST(SceneFile, ADirectoryIsNotAScene) {
+  const std::string dir = test::scratch_dir("scene_dir");
+  try {
+    read_scene_file(dir);
+    FAIL() << "accepted a directory";
+  } catch (const SceneError& e) {
+    EXPECT_EQ(std::string(e.what()), "error: " + dir + ": (file): a readable JSON scene file, got a directory");
+  }
+}
+
+// The hint lists every key of the block, also the optional blocks the scene does not have.
+TEST(SceneFile, UnknownKeyHintListsEveryKeyOfTheBlock) {
+  json j = base_scene();
+  j["gravty"] = 1;
+  const std::string e = error_of(j);
+  for (const char* k : {"settling", "channel", "inflow", "outflow", "sampling", "output", "observers", "foam"})
+    EXPECT_NE(e.find(std::string(", ") + k), std::string::npos) << k << ": " << e;
+}
+
+// An observer segment inside a channel's derived domain is valid (it was checked before the
+// channel's domain existed).
+TEST(WeirScene, ObserverSegmentInsideTheDerivedDomainIsAccepted) {
+  json j = test::read_json(test::source_path("scenes/weir_free.json"));
+  j["observers"] = {{"surge_front", {{"from", {-0.5, 0.01}}, {"to", {0.5, 0.01}}}}};
+  EXPECT_EQ(error_of(j), "(accepted)");
+}
+
+// Each method checks its own limits: a VOF reading warns of a particle limit, a particle reading
+// of a mesh limit; reading for both refuses either.
+TEST(SceneChecks, EachMethodRefusesOnlyItsOwnLimits) {
+  json j = test::read_json(test::source_path("scenes/weir_free.json"));
+  j["inflow"]["discharge"] = 0.040;
+  j["inflow"]["initial_depth"] = 0.21;  // 10 sqrt(2 g H) = 20.3 m/s > the scene's 20
+  EXPECT_NE(error_of(j).find("mps.equation_of_state.sound_speed: at least 10 sqrt(2 g H) = 20.2983 m/s"), std::string::npos);
+  EXPECT_THROW(parse_scene(j, "q40.json", {true, false}), SceneError);
+  const Scene foam = parse_scene(j, "q40.json", {false, true});
+  ASSERT_EQ(foam.warnings.size(), 1u);
+  EXPECT_EQ(foam.warnings[0].rfind("warning: q40.json: mps.equation_of_state.sound_speed: at least 10 sqrt(2 g H)", 0), 0u) << foam.warnings[0];
+
+  json coarse = test::read_json(test::source_path("scenes/weir_free.json"));
+  coarse["foam"]["cell_size"] = 0.2;  // more than a quarter of the 0.3 m section
+  coarse["foam"].erase("refinement");
+  EXPECT_THROW(parse_scene(coarse, "coarse.json", {false, true}), SceneError);
+  const Scene mps = parse_scene(coarse, "coarse.json", {true, false});
+  ASSERT_EQ(mps.warnings.size(), 1u);
+  EXPECT_NE(mps.warnings[0].find("foam.cell_size: at most a quarter of the section"), std::string::npos) << mps.warnings[0];
+}
+
+// sound_speed "auto": the least the scene's fluid height allows, 10 sqrt(2 g H).
+TEST(SceneFile, AutoSoundSpeedFollowsTheFluidHeight) {
+  json j = test::read_json(test::source_path("scenes/weir_free.json"));
+  j["inflow"]["initial_depth"] = 0.21;
+  j["mps"]["equation_of_state"]["sound_speed"] = "auto";
+  const Scene s = parse_scene(j, "auto.json");
+  EXPECT_NEAR(s.mps.sound_speed, 10 * std::sqrt(2 * 9.81 * 0.21), 1e-3);
+  EXPECT_GE(s.mps.sound_speed, 10 * std::sqrt(2 * 9.81 * 0.21));
+  j["mps"]["equation_of_state"]["sound_speed"] = "fast";
+  EXPECT_NE(error_of(j).find("mps.equation_of_state.sound_speed: a number > 0 m/s (or \"auto\""), std::string::npos) << error_of(j);
+}
+
+// The estimate grows with the square of 1/DL and counts the pool.
+TEST(SizeEstimate, CountsParticlesFromGeometryAndSpacing) {
+  const Scene s = parse_scene(test::read_json(test::source_path("scenes/dam_break.json")), "dam_break.json");
+  const SizeEstimate e = estimate_size(s);
+  const InitialParticles p = build_particles(s);
+  EXPECT_NEAR(e.fluid, p.fluid.size(), 0.02 * p.fluid.size());
+  EXPECT_GE(e.wall, p.wall.size());  // a bound: layers along every face
+  EXPECT_LE(e.wall, 3.0 * p.wall.size());
+  EXPECT_EQ(e.pool, 0);
+  EXPECT_GT(e.foam_cells, 0);
+  const Scene w = parse_scene(weir_scene(), "weir_modular.json");
+  EXPECT_EQ(estimate_size(w).pool, w.mps.storage_particles);
 }
 
 TEST(SceneFile, ShippedScenesAreValid) {
