@@ -136,7 +136,12 @@ int cmd_run(int argc, char** argv) {
   print_warnings(scene);
   check_memory(scene, mps::estimate_size(scene));
   opt.progress = ::isatty(STDERR_FILENO) && std::getenv("CI") == nullptr;
-  return mps::run(scene, opt);
+  try {
+    return mps::run(scene, opt);
+  } catch (const std::bad_alloc&) {
+    throw std::runtime_error("error: " + scene_path + ": (memory): more memory than the machine gave this run (std::bad_alloc; `mps scene` prints "
+                             "the estimate: a coarser mps.resolution or a smaller pool needs less); what it wrote is in " + opt.out_dir);
+  }
 }
 
 int cmd_bench(int argc, char** argv) {

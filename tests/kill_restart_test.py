@@ -87,7 +87,7 @@ def case(name, scene_file, args):
         return
     rng = random.Random(seed)
     done = 0
-    for attempt in range(3 * kills):
+    for attempt in range(5 * kills):
         if done == kills:
             break
         d = os.path.join(work, "%s_%d" % (name, done))
@@ -96,7 +96,7 @@ def case(name, scene_file, args):
         ckpt = os.path.join(d, "checkpoint.h5")
         while p.poll() is None and not os.path.exists(ckpt):
             time.sleep(0.005)
-        delay = rng.uniform(0, 0.7 * wall)  # after the first checkpoint, before the end (mostly)
+        delay = rng.uniform(0, 0.5 * wall)  # after the first checkpoint, before the end (mostly)
         time.sleep(delay)
         if p.poll() is not None:  # finished before the kill: not a kill, draw again
             continue

@@ -21,6 +21,10 @@ std::string step_file(int index) {
 SnapshotWriter::SnapshotWriter(std::string dir, const Scene& scene, std::vector<SnapshotRecord> previous)
     : dir_(std::move(dir)), scene_(scene), records_(std::move(previous)) {
   std::filesystem::create_directories(dir_ + "/particles");
+  if (!records_.empty()) {  // a continued run: the index lists the checkpoint's snapshots only
+    write_index_();
+    write_xdmf_();
+  }
 }
 
 void SnapshotWriter::write(const Solver& solver) {
