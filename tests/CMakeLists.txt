@@ -90,3 +90,9 @@ add_test(NAME doc_links COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/che
 # criteria in junit.xml, baselines, bad criteria.
 add_test(NAME campaign_check COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_test.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test_tmp/campaign_check)
 set_tests_properties(campaign_check PROPERTIES TIMEOUT 1200 LABELS foam ENVIRONMENT OMP_NUM_THREADS=1)
+
+# SIGKILL after a periodic checkpoint at 10 seeded moments, closed tank and open channel: each
+# continued run ends bit for bit as the uninterrupted one.
+add_test(NAME kill_restart COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/kill_restart_test.py $<TARGET_FILE:mps_cli> ${CMAKE_SOURCE_DIR}
+         ${CMAKE_BINARY_DIR}/test_tmp/kill_restart)
+set_tests_properties(kill_restart PROPERTIES TIMEOUT 600 ENVIRONMENT OMP_NUM_THREADS=1)
