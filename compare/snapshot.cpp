@@ -17,7 +17,7 @@ namespace fs = std::filesystem;
 namespace h5 = mps::h5;
 
 std::vector<SnapshotTime> particle_snapshot_times(const std::string& mps_dir) {
-  const std::string path = mps_dir + "/particles.h5";
+  const std::string path = mps_dir + "/" + mps::particle_index;
   if (!fs::exists(path)) throw CompareError(path, "(file)", "the run's H5Part index (mps run writes it)");
   std::vector<SnapshotTime> out;
   try {
@@ -51,7 +51,7 @@ std::vector<std::pair<Real, std::string>> foam_field_times(const std::string& fo
 }
 
 ParticleSnapshot read_particle_snapshot(const std::string& mps_dir, int index) {
-  const std::string path = mps_dir + "/particles.h5", step = mps::step_group(index);
+  const std::string path = mps_dir + "/" + mps::particle_index, step = mps::step_group(index);
   ParticleSnapshot s;
   s.step = step;
   try {

@@ -1,7 +1,7 @@
 #pragma once
 // The picture a hydraulic engineer looks at first: the particles at one time beside the VOF
 // field at the same time. compare picks the time and reads the particles from the run's H5Part
-// output (particles.h5, DESIGN.md); scripts/plot_compare.py draws them beside alpha.water.
+// output (particles.h5part, DESIGN.md); scripts/plot_compare.py draws them beside alpha.water.
 //
 //   time   the latest particle snapshot inside the particle run's averaging window at which the
 //          VOF run also wrote its fields (a time directory of FOAM_DIR/case within `tolerance`);
@@ -16,11 +16,11 @@
 namespace compare {
 
 struct SnapshotTime {
-  int index = 0;  // Step#index of particles.h5
+  int index = 0;  // Step#index of particles.h5part
   Real t = 0;     // s
 };
 
-/// Every snapshot particles.h5 indexes (Step#0 ... Step#NumSteps-1), with its TimeValue.
+/// Every snapshot particles.h5part indexes (Step#0 ... Step#NumSteps-1), with its TimeValue.
 std::vector<SnapshotTime> particle_snapshot_times(const std::string& mps_dir);
 
 /// The time directories interFoam wrote in FOAM_DIR/case (names that are numbers), by time.

@@ -117,7 +117,7 @@ RunExit run(const Scene& scene, const RunOptions& opt) {
       probes.write();
       channel.write();
       record();
-      std::fprintf(stderr, "%serror: %s: diverged at step %ld, t = %.6g s: %s (last good snapshot: particles.h5 Step#%d, t = %.6g s)\n",
+      std::fprintf(stderr, "%serror: %s: diverged at step %ld, t = %.6g s: %s (last good snapshot: particles.h5part Step#%d, t = %.6g s)\n",
                    opt.progress ? "\n" : "", scene.file.c_str(), status.failed_step, status.failed_time, failure->reason.c_str(),
                    snapshots.records().back().index, snapshots.records().back().time);
       return run_diverged;

@@ -50,8 +50,8 @@ def _finite(v):
 
 
 def _snapshots(d):
-    """(time, fields) of each particle snapshot in d/particles.h5, fields as numpy arrays."""
-    path = os.path.join(d, "particles.h5")
+    """(time, fields) of each particle snapshot in d/particles.h5part, fields as numpy arrays."""
+    path = os.path.join(d, "particles.h5part")
     if not os.path.exists(path):
         return
     import h5py

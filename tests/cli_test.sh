@@ -19,7 +19,7 @@ check "bad scene wrote nothing" test ! -e "$work/x"
 # a short run: the outputs of the contract
 "$mps" run "$src/scenes/dam_break.json" --out "$work/run" --resolution 0.00381 --end-time 0.02 >/dev/null 2>&1
 check "short run exits 0" test $? -eq 0
-for f in run.json probes.csv particles.h5 particles.xdmf checkpoint.h5 scene.json particles/step_000000.h5; do
+for f in run.json probes.csv particles.h5part particles.xdmf checkpoint.h5 scene.json particles/step_000000.h5; do
   check "output $f" test -s "$work/run/$f"
 done
 check "run.json completed" grep -q '"status": "completed"' "$work/run/run.json"
@@ -71,7 +71,7 @@ check "stopped run has a checkpoint" test -s "$work/term/checkpoint.h5"
 "$mps" run --restart "$work/term" --end-time 0.01 >/dev/null 2>&1
 check "stopped run continues" grep -q '"status": "completed"' "$work/term/run.json"
 
-# SIGKILL mid-run: every file left is whole (snapshots readable through particles.h5), and the
+# SIGKILL mid-run: every file left is whole (snapshots readable through particles.h5part), and the
 # wall-clock checkpoint it had written lets it continue
 /usr/bin/python3 - "$src/scenes/dam_break.json" "$work/often.json" <<'PY'
 import json, sys
@@ -88,7 +88,7 @@ wait $pid 2>/dev/null
 check "killed run left a checkpoint" test -s "$work/kill/checkpoint.h5"
 check "killed run left whole snapshots" /usr/bin/python3 -c "
 import h5py, sys
-f = h5py.File('$work/kill/particles.h5', 'r')
+f = h5py.File('$work/kill/particles.h5part', 'r')
 n = int(f.attrs['NumSteps'])
 assert n >= 2, n
 for k in range(n):

@@ -325,7 +325,7 @@ TEST(CompareSnapshot, ReadsTheParticleOutputAndPicksACommonTime) {
 
   // a run without snapshots is a clear error
   EXPECT_NE(error_of([&] { particle_snapshot_times(scratch_dir("compare/snap_none")); })
-                .find("particles.h5: (file): the run's H5Part index"),
+                .find("particles.h5part: (file): the run's H5Part index"),
             std::string::npos);
 }
 

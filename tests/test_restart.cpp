@@ -29,7 +29,7 @@ struct LastSnapshot {
 };
 
 LastSnapshot last_snapshot(const std::string& dir) {
-  h5::Handle f = h5::open_file(dir + "/particles.h5");
+  h5::Handle f = h5::open_file(dir + "/particles.h5part");
   const long steps = h5::read_attr_int(f.get(), "NumSteps");
   const long last = steps - 1;  // snapshot indices run 0, 1, ... across restarts
   h5::Handle g = h5::open_group(f.get(), "Step#" + std::to_string(last));

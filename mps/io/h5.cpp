@@ -23,6 +23,15 @@ struct Silence {  // HDF5 prints its own stack on errors; we report ours instead
   Silence() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
 } silence;
 
+template <class T>
+void write_dims(hid_t loc, const std::string& name, const std::vector<T>& data, int rank, const hsize_t* dims) {
+  Handle space(H5Screate_simple(rank, dims, nullptr), H5Sclose);
+  Handle set(H5Dcreate2(loc, name.c_str(), type_of<T>(), space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose);
+  if (set.get() < 0) fail(where(loc, name) + ": HDF5 could not create the dataset");
+  if (!data.empty() && H5Dwrite(set.get(), type_of<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()) < 0)
+    fail(where(loc, name) + ": HDF5 could not write the dataset");
+}
+
 }  // namespace
 
 Handle create_file(const std::string& path) {
@@ -54,11 +63,13 @@ bool exists(hid_t loc, const std::string& name) { return H5Lexists(loc, name.c_s
 template <class T>
 void write(hid_t loc, const std::string& name, const std::vector<T>& data) {
   const hsize_t n = data.size();
-  Handle space(H5Screate_simple(1, &n, nullptr), H5Sclose);
-  Handle set(H5Dcreate2(loc, name.c_str(), type_of<T>(), space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose);
-  if (set.get() < 0) fail(where(loc, name) + ": HDF5 could not create the dataset");
-  if (n > 0 && H5Dwrite(set.get(), type_of<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()) < 0)
-    fail(where(loc, name) + ": HDF5 could not write the dataset");
+  write_dims(loc, name, data, 1, &n);
+}
+
+void write_rows(hid_t loc, const std::string& name, const std::vector<double>& data, std::size_t columns) {
+  if (columns == 0 || data.size() % columns != 0) fail(where(loc, name) + ": data not a whole number of rows");
+  const hsize_t dims[2] = {data.size() / columns, columns};
+  write_dims(loc, name, data, 2, dims);
 }
 
 template <class T>

@@ -1,5 +1,5 @@
 #pragma once
-// Thin RAII helpers over the HDF5 C API (Debian's libhdf5-dev): files, groups, 1-D datasets and
+// Thin RAII helpers over the HDF5 C API (Debian's libhdf5-dev): files, groups, 1-D and 2-D datasets and
 // scalar attributes. Every failure throws with the file and the object's name.
 #include <hdf5.h>
 
@@ -31,6 +31,8 @@ bool exists(hid_t loc, const std::string& name);
 
 template <class T> void write(hid_t loc, const std::string& name, const std::vector<T>& data);
 template <class T> std::vector<T> read(hid_t loc, const std::string& name);
+/// A rows x columns dataset from row-major data (data.size() a multiple of columns).
+void write_rows(hid_t loc, const std::string& name, const std::vector<double>& data, std::size_t columns);
 
 void write_attr(hid_t loc, const std::string& name, double value);
 void write_attr(hid_t loc, const std::string& name, std::int64_t value);

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <numeric>
 #include <sstream>
 
 #include "mps/io/atomic_file.hpp"
@@ -48,8 +49,9 @@ void SnapshotWriter::write(const Solver& solver) {
     h5::Handle g = h5::create_group(file.get(), step_group(index));
     h5::write_attr(g.get(), "TimeValue", solver.clock().t);
     h5::write_attr(g.get(), "Step", static_cast<std::int64_t>(solver.clock().step));
-    h5::write(g.get(), "x", both(f.x, &w.x));
-    h5::write(g.get(), "y", both(f.y, &w.y));
+    const std::vector<Real> x = both(f.x, &w.x), y = both(f.y, &w.y);
+    h5::write(g.get(), "x", x);
+    h5::write(g.get(), "y", y);
     h5::write(g.get(), "z", std::vector<Real>(n, 0));
     h5::write(g.get(), "u", both(f.u, nullptr));
     h5::write(g.get(), "v", both(f.v, nullptr));
@@ -63,6 +65,13 @@ void SnapshotWriter::write(const Solver& solver) {
       h5::write(g.get(), "free_surface", fs);
     }
     if (scene_.output.nu_t) h5::write(g.get(), "nu_t", both(f.nu_t, nullptr));  // at the last step's x^n
+    h5::Handle xdmf = h5::create_group(file.get(), "xdmf");
+    std::vector<Real> xyz(3 * static_cast<std::size_t>(n), 0);
+    for (int i = 0; i < n; ++i) xyz[3 * i] = x[i], xyz[3 * i + 1] = y[i];  // z = 0
+    h5::write_rows(xdmf.get(), "xyz", xyz, 3);
+    std::vector<std::int32_t> connectivity(n);
+    std::iota(connectivity.begin(), connectivity.end(), 0);
+    h5::write(xdmf.get(), "connectivity", connectivity);
   }
   commit_file(tmp, path);
   records_.push_back({index, solver.clock().t, solver.clock().step, n});
@@ -71,7 +80,7 @@ void SnapshotWriter::write(const Solver& solver) {
 }
 
 void SnapshotWriter::write_index_() const {
-  const std::string path = dir_ + "/particles.h5", tmp = temp_path(path);
+  const std::string path = dir_ + "/" + particle_index, tmp = temp_path(path);
   {
     h5::Handle file = h5::create_file(tmp);
     h5::write_attr(file.get(), "kind_legend", std::string(kind_legend));
@@ -89,20 +98,24 @@ void SnapshotWriter::write_xdmf_() const {
   x << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
     << "  <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
   for (const auto& r : records_) {
-    const std::string src = step_file(r.index) + ":/" + step_group(r.index) + "/";
-    auto item = [&](const char* field, const char* type, int precision) {
-      x << "      <DataItem Dimensions=\"" << r.count << "\" NumberType=\"" << type << "\" Precision=\"" << precision
-        << "\" Format=\"HDF\">" << src << field << "</DataItem>\n";
+    const std::string file = step_file(r.index) + ":/", src = file + step_group(r.index) + "/";
+    auto item = [&](const std::string& path, const std::string& dims, const char* type, int precision) {
+      x << "      <DataItem Dimensions=\"" << dims << "\" NumberType=\"" << type << "\" Precision=\"" << precision
+        << "\" Format=\"HDF\">" << path << "</DataItem>\n";
     };
+    const std::string count = std::to_string(r.count);
+    // ParaView's default reader (Xdmf3) reads interleaved XYZ only, and Polyvertex cells only with their connectivity
     x << "   <Grid Name=\"" << step_group(r.index) << "\" GridType=\"Uniform\">\n"
       << "    <Time Value=\"" << r.time << "\"/>\n"
-      << "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << r.count << "\"/>\n"
-      << "    <Geometry GeometryType=\"X_Y_Z\">\n";
-    item("x", "Float", 8); item("y", "Float", 8); item("z", "Float", 8);
+      << "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << r.count << "\" NodesPerElement=\"1\">\n";
+    item(file + "xdmf/connectivity", count, "Int", 4);
+    x << "    </Topology>\n"
+      << "    <Geometry GeometryType=\"XYZ\">\n";
+    item(file + "xdmf/xyz", count + " 3", "Float", 8);
     x << "    </Geometry>\n";
     auto attribute = [&](const char* field, const char* type, int precision) {
       x << "    <Attribute Name=\"" << field << "\" AttributeType=\"Scalar\" Center=\"Node\">\n";
-      item(field, type, precision);
+      item(src + field, count, type, precision);
       x << "    </Attribute>\n";
     };
     attribute("u", "Float", 8); attribute("v", "Float", 8); attribute("p", "Float", 8); attribute("n", "Float", 8);
