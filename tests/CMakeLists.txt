@@ -77,3 +77,8 @@ set_tests_properties(still_water_level PROPERTIES TIMEOUT 300 ENVIRONMENT OMP_NU
 # The VOF reference: meshes of every shipped scene, a coarse weir run, two ranks, bad input.
 add_test(NAME foam COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/foam_test.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test_tmp/foam)
 set_tests_properties(foam PROPERTIES TIMEOUT 900 LABELS foam)
+
+# The outputs in ParaView (Debian's paraview under xvfb-run): default and XDMF readers on a short
+# coarse weir by both methods, against what the runs wrote; fails when ParaView is missing.
+add_test(NAME paraview COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/paraview_test.sh $<TARGET_FILE:mps_cli> ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test_tmp/paraview)
+set_tests_properties(paraview PROPERTIES TIMEOUT 300 LABELS foam ENVIRONMENT OMP_NUM_THREADS=1)
