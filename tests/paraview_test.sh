@@ -29,8 +29,37 @@ check "particle run exits 0" test $? -eq 0
 "$src/scripts/foam_run" "$work/weir.json" --out "$work/foam" --cell-size 0.02 --end-time 0.3 > "$work/foam.log" 2>&1
 check "VOF run exits 0" test $? -eq 0
 
+# -noreset: see scripts/paraview_weir.py
+pv() { xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" pvpython "$@"; }
 check "what the runs wrote, read with h5py" $py "$src/tests/paraview_truth.py" "$work/mps" "$work/foam" "$work/truth.json"
-check "ParaView's readers load what the runs wrote" xvfb-run -a pvpython "$src/tests/paraview_check.py" "$work/mps" "$work/foam" "$work/truth.json"
+check "ParaView's readers load what the runs wrote" pv "$src/tests/paraview_check.py" "$work/mps" "$work/foam" "$work/truth.json"
+
+# the shipped script: the latest common time, the particles drawn above, the water below
+pv "$src/scripts/paraview_weir.py" "$work" --out "$work/weir.png" --size 1200 600 > "$work/paraview_weir.log" 2>&1
+check "paraview_weir.py exits 0" test $? -eq 0
+check "paraview_weir.py: the common time, both halves drawn" $py - "$work" <<'PY'
+import json, re, sys
+import matplotlib.image
+import numpy as np
+d = sys.argv[1]
+t = json.load(open(d + "/truth.json"))
+m = re.search(r"particles t = ([0-9.]+) s, VOF t = ([0-9.]+) s", open(d + "/paraview_weir.log").read())
+tp, tf = t["particles"]["times"][-1], max(t["foam"]["times"])  # the last snapshot of each is 0.3 s, give or take a step
+ok = bool(m) and abs(float(m.group(1)) - tp) < 1e-4 and abs(float(m.group(2)) - tf) < 1e-4
+print("times drawn", m.groups() if m else None, "latest written", tp, tf)
+img = matplotlib.image.imread(d + "/weir.png")[..., :3]
+print("image", img.shape)
+ok &= img.shape[:2] == (600, 1200)
+r, g, b = img[..., 0], img[..., 1], img[..., 2]
+coloured = (img.max(axis=2) - img.min(axis=2)) > 0.25  # neither white, grey nor black
+water = (b > 0.6) & (r < 0.3) & (g < 0.5)  # alpha.water = 1
+top, bottom = slice(0, 300), slice(300, 600)
+print("coloured pixels: top %d, bottom %d; water pixels: top %d, bottom %d"
+      % (coloured[top].sum(), coloured[bottom].sum(), water[top].sum(), water[bottom].sum()))
+# the particles above (coloured by speed, no VOF field there), the VOF's water below
+ok &= coloured[top].sum() > 2000 and water[bottom].sum() > max(0.05 * water[bottom].size, 5 * water[top].sum())
+sys.exit(0 if ok else 1)
+PY
 
 echo "paraview_test: $pass passed, $fail failed"
 [ $fail -eq 0 ]
