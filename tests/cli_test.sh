@@ -23,6 +23,17 @@ for f in run.json probes.csv particles.h5part particles.xdmf checkpoint.h5 scene
   check "output $f" test -s "$work/run/$f"
 done
 check "run.json completed" grep -q '"status": "completed"' "$work/run/run.json"
+check "each step file holds the XDMF geometry outside Step#N: xyz = (x, y, z), connectivity 0..N-1" /usr/bin/python3 -c "
+import glob, h5py, numpy as np
+files = sorted(glob.glob('$work/run/particles/step_*.h5'))
+assert files
+for k, p in enumerate(files):
+    f = h5py.File(p, 'r')
+    g = f['Step#%d' % k]
+    assert sorted(f.keys()) == ['Step#%d' % k, 'xdmf'] and 'xyz' not in g, (p, list(f), list(g))
+    assert np.array_equal(f['xdmf/xyz'][:], np.column_stack([g['x'][:], g['y'][:], g['z'][:]])), p
+    assert np.array_equal(f['xdmf/connectivity'][:], np.arange(g['x'].shape[0])), p
+"
 check "no temporary files left" test -z "$(find "$work/run" -name '*.tmp')"
 check "quiet without a terminal" test -z "$("$mps" run "$src/scenes/dam_break.json" --out "$work/quiet" --resolution 0.00381 --end-time 0.005 2>&1)"
 
