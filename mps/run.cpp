@@ -65,7 +65,7 @@ std::string g6(double v) {
 /// The files and folders `mps run` writes into its directory.
 bool is_run_output(const fs::path& p) {
   static const char* names[] = {"run.json", "scene.json", "probes.csv", "surface.csv", "sections.csv",
-                                "particles.h5", "particles.xdmf", "checkpoint.h5", "particles"};
+                                particle_index, "particles.xdmf", "checkpoint.h5", "particles"};
   const std::string n = p.filename().string();
   if (n.size() > 4 && n.compare(n.size() - 4, 4, ".tmp") == 0) return true;
   for (const char* k : names)
@@ -227,7 +227,7 @@ RunExit run(const Scene& scene, const RunOptions& opt) {
       probes.write();
       channel.write();
       record();
-      std::fprintf(stderr, "%serror: %s: diverged at step %ld, t = %.6g s: %s (last good snapshot: particles.h5 Step#%d, t = %.6g s)\n",
+      std::fprintf(stderr, "%serror: %s: diverged at step %ld, t = %.6g s: %s (last good snapshot: particles.h5part Step#%d, t = %.6g s)\n",
                    opt.progress ? "\n" : "", scene.file.c_str(), status.failed_step, status.failed_time, failure->reason.c_str(),
                    snapshots.records().back().index, snapshots.records().back().time);
       return run_diverged;

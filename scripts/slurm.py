@@ -14,25 +14,14 @@ import shlex
 import subprocess
 import sys
 
-# Memory a run asks for: a fixed part for the program and its libraries, and a part per particle
-# or cell (measured orders: mps about 2 kB per particle with its neighbour lists and pool, interFoam
-# about 3 kB per cell), rounded up to 100 MB.
+# Memory a run asks for: mps scene's estimate of the run's arrays (particles and neighbour lists,
+# or cells) and a fixed part for the program and its libraries, rounded up to 100 MB.
 BASE_MB = {"mps": 300, "foam": 600}
-KB_PER_ITEM = {"mps": 2.0, "foam": 3.0}
-
-
-def estimated_items(run, scene_resolved):
-    """Particles (mps) or cells (foam) of a run, from its resolved scene: the domain's area over the
-    spacing squared (the particles fill at most the domain; the VOF mesh refines at most four times
-    over the base cells, an upper bound)."""
-    lo, hi = scene_resolved["domain"]["min"], scene_resolved["domain"]["max"]
-    area = (hi[0] - lo[0]) * (hi[1] - lo[1])
-    n = area / run["resolution"] ** 2
-    return n if run["method"] == "mps" else 4 * n
 
 
 def memory_mb(run, scene_resolved):
-    mb = BASE_MB[run["method"]] + KB_PER_ITEM[run["method"]] * estimated_items(run, scene_resolved) / 1024
+    est = scene_resolved["estimate"]["mps_memory_bytes" if run["method"] == "mps" else "foam_memory_bytes"]
+    mb = BASE_MB[run["method"]] + est / 2 ** 20
     return int(-(-mb // 100) * 100)
 
 

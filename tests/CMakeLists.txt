@@ -96,3 +96,8 @@ set_tests_properties(campaign_check PROPERTIES TIMEOUT 1200 LABELS foam ENVIRONM
 add_test(NAME kill_restart COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/kill_restart_test.py $<TARGET_FILE:mps_cli> ${CMAKE_SOURCE_DIR}
          ${CMAKE_BINARY_DIR}/test_tmp/kill_restart)
 set_tests_properties(kill_restart PROPERTIES TIMEOUT 600 ENVIRONMENT OMP_NUM_THREADS=1)
+
+# The outputs in ParaView (Debian's paraview under xvfb-run): default and XDMF readers on a short
+# coarse weir by both methods, against what the runs wrote; fails when ParaView is missing.
+add_test(NAME paraview COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/paraview_test.sh $<TARGET_FILE:mps_cli> ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test_tmp/paraview)
+set_tests_properties(paraview PROPERTIES TIMEOUT 300 LABELS foam ENVIRONMENT OMP_NUM_THREADS=1)

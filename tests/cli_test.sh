@@ -41,10 +41,21 @@ check "the memory guard wrote nothing" test ! -e "$work/x"
 # a short run: the outputs of the contract
 "$mps" run "$src/scenes/dam_break.json" --out "$work/run" --resolution 0.00381 --end-time 0.02 >/dev/null 2>&1
 check "short run exits 0" test $? -eq 0
-for f in run.json probes.csv particles.h5 particles.xdmf checkpoint.h5 scene.json particles/step_000000.h5; do
+for f in run.json probes.csv particles.h5part particles.xdmf checkpoint.h5 scene.json particles/step_000000.h5; do
   check "output $f" test -s "$work/run/$f"
 done
 check "run.json completed" grep -q '"status": "completed"' "$work/run/run.json"
+check "each step file holds the XDMF geometry outside Step#N: xyz = (x, y, z), connectivity 0..N-1" /usr/bin/python3 -c "
+import glob, h5py, numpy as np
+files = sorted(glob.glob('$work/run/particles/step_*.h5'))
+assert files
+for k, p in enumerate(files):
+    f = h5py.File(p, 'r')
+    g = f['Step#%d' % k]
+    assert sorted(f.keys()) == ['Step#%d' % k, 'xdmf'] and 'xyz' not in g, (p, list(f), list(g))
+    assert np.array_equal(f['xdmf/xyz'][:], np.column_stack([g['x'][:], g['y'][:], g['z'][:]])), p
+    assert np.array_equal(f['xdmf/connectivity'][:], np.arange(g['x'].shape[0])), p
+"
 check "no temporary files left" test -z "$(find "$work/run" -name '*.tmp')"
 check "quiet without a terminal" test -z "$("$mps" run "$src/scenes/dam_break.json" --out "$work/quiet" --resolution 0.00381 --end-time 0.005 2>&1)"
 
@@ -117,7 +128,7 @@ check "refused restart left the run stopped" grep -q '"status": "stopped"' "$wor
 "$mps" run --restart "$work/term" --end-time "$(/usr/bin/python3 -c "print($t_stop + 0.005)")" >/dev/null 2>&1
 check "stopped run continues" grep -q '"status": "completed"' "$work/term/run.json"
 
-# SIGKILL mid-run: every file left is whole (snapshots readable through particles.h5), and the
+# SIGKILL mid-run: every file left is whole (snapshots readable through particles.h5part), and the
 # wall-clock checkpoint it had written lets it continue
 /usr/bin/python3 - "$src/scenes/dam_break.json" "$work/often.json" <<'PY'
 import json, sys
@@ -134,7 +145,7 @@ wait $pid 2>/dev/null
 check "killed run left a checkpoint" test -s "$work/kill/checkpoint.h5"
 check "killed run left whole snapshots" /usr/bin/python3 -c "
 import h5py, sys
-f = h5py.File('$work/kill/particles.h5', 'r')
+f = h5py.File('$work/kill/particles.h5part', 'r')
 n = int(f.attrs['NumSteps'])
 assert n >= 2, n
 for k in range(n):

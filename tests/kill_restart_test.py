@@ -44,7 +44,7 @@ def scene(base, path, **changes):
 
 
 def snapshots(d):
-    with h5py.File(os.path.join(d, "particles.h5"), "r") as f:
+    with h5py.File(os.path.join(d, "particles.h5part"), "r") as f:
         out = []
         for k in range(int(f.attrs["NumSteps"])):
             g = f["Step#%d" % k]
