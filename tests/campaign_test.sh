@@ -88,7 +88,7 @@ PY
 
 # ---- bad campaign files and options ---------------------------------------------------------------
 printf '{"name": "x", "runz": []}' > "$work/bad1.json"
-expect_error "unknown key" "^error: .*bad1.json: runz: one of description, modular_limit, name, reference, runs, truth" "$camp" run "$work/bad1.json" --out "$work/none"
+expect_error "unknown key" "^error: .*bad1.json: runz: one of baseline, description, modular_limit, name, reference, runs, truth" "$camp" run "$work/bad1.json" --out "$work/none"
 printf '{"name": "x", "runs": [{"scene": "scenes/dam_break.json", "method": "sph", "resolutions": [0.005]}]}' > "$work/bad2.json"
 expect_error "unknown method" '^error: .*bad2.json: runs\[0\].method: "mps" or "foam", got "sph"' "$camp" run "$work/bad2.json" --out "$work/none"
 printf '{"name": "x", "truth": "nope", "runs": [{"scene": "scenes/dam_break.json", "method": "mps", "resolutions": [0.005]}]}' > "$work/bad3.json"
