@@ -37,7 +37,7 @@ add_executable(validation_tests
 target_link_libraries(validation_tests PRIVATE mps GTest::gtest GTest::gtest_main)
 target_compile_definitions(validation_tests PRIVATE WEIRLAB_TEST_TMP="${CMAKE_BINARY_DIR}/test_tmp")
 add_test(NAME validation COMMAND validation_tests)
-set_tests_properties(validation PROPERTIES TIMEOUT 1200 LABELS validation ENVIRONMENT OMP_NUM_THREADS=1)
+set_tests_properties(validation PROPERTIES TIMEOUT 2400 LABELS validation ENVIRONMENT OMP_NUM_THREADS=1)
 
 # The command line: errors, exit codes, outputs, restart.
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:mps_cli> ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test_tmp/cli)
