@@ -5,8 +5,8 @@ entry. METRIC is a measure of the campaign's report (METRICS: a column of campai
 CRITERION is one of
     "completed"                  (status only) the value itself
     {"max": v}  {"min": v}  {"within": [lo, hi]}
-    {"max_increase": r}          at most the baseline's value + r |baseline|  (an error that may not grow)
-    {"max_change": r}            within r |baseline| of the baseline's value
+    {"max_increase": r}          at most the baseline's value + r abs(baseline)  (an error that may not grow)
+    {"max_change": r}            within r abs(baseline) of the baseline's value
 The relative criteria read the campaign's baseline (scripts/campaign baseline DIR --write FILE):
 the metrics of a finished campaign with each run's scene hash; a run whose scene hash differs
 from its baseline's is not compared, and says so.
@@ -71,8 +71,8 @@ def describe(c):
     (kind, v), = c.items()
     return {"max": "<= %g" % v if kind == "max" else "", "min": ">= %g" % v if kind == "min" else "",
             "within": "in [%g, %g]" % tuple(v) if kind == "within" else "",
-            "max_increase": "<= baseline + %g |baseline|" % v if kind == "max_increase" else "",
-            "max_change": "within %g |baseline| of the baseline" % v if kind == "max_change" else ""}[kind]
+            "max_increase": "<= baseline + %g abs(baseline)" % v if kind == "max_increase" else "",
+            "max_change": "within %g abs(baseline) of the baseline" % v if kind == "max_change" else ""}[kind]
 
 
 def evaluate(row, name, c, baseline_run, scene_hash):
@@ -126,7 +126,7 @@ def markdown(campaign_name, results):
              "| run | criterion | value | bound | verdict |", "|---|---|---|---|---|"]
     for rid, name, verdict, value, bound, why in results:
         lines.append("| %s | %s | %s | %s | %s |" % (rid, name, text_value(value), bound,
-                                                    verdict.upper() if verdict != "pass" else "pass") + ((" " + why) if why else ""))
+                                                    "pass" if verdict == "pass" else verdict.upper() + ": " + why))
     return "\n".join(lines) + "\n"
 
 
