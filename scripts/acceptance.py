@@ -69,10 +69,15 @@ def describe(c):
     if isinstance(c, str):
         return "= %s" % c
     (kind, v), = c.items()
-    return {"max": "<= %g" % v if kind == "max" else "", "min": ">= %g" % v if kind == "min" else "",
-            "within": "in [%g, %g]" % tuple(v) if kind == "within" else "",
-            "max_increase": "<= baseline + %g abs(baseline)" % v if kind == "max_increase" else "",
-            "max_change": "within %g abs(baseline) of the baseline" % v if kind == "max_change" else ""}[kind]
+    if kind == "max":
+        return "<= %g" % v
+    if kind == "min":
+        return ">= %g" % v
+    if kind == "within":
+        return "in [%g, %g]" % tuple(v)
+    if kind == "max_increase":
+        return "<= baseline + %g abs(baseline)" % v
+    return "within %g abs(baseline) of the baseline" % v
 
 
 def evaluate(row, name, c, baseline_run, scene_hash):

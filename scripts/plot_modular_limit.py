@@ -108,6 +108,7 @@ def evaluate(curve, reference=None, tolerances=None):
             rise = at[0]["upstream"] - free["upstream"]
             result["rise_at_paper_tailwater"] = rise
             result["upstream_at_paper_tailwater"] = at[0]["upstream"]
+            result["std_at_paper_tailwater"] = at[0]["std"]
             if tolerances:
                 result["rise_pass"] = abs(rise - target["rise"]) <= tolerances["rise_tolerance"]
                 result["upstream_pass"] = abs(at[0]["upstream"] - target["upstream"]) <= tolerances["upstream_depth_tolerance"]
@@ -135,11 +136,10 @@ def markdown(results, reference, tolerances):
               "modular limit: tailwater at +1 mm (m) |", "|---|---|---|---|---|"]
     for (method, res), r in sorted(results.items()):
         up = r.get("upstream_at_paper_tailwater")
-        at = [x for x in r["runs"] if up is not None and x["upstream"] == up]
         lines.append("| %s %g m | %s | %s | %s | %s |" % (
             method, res,
             "-" if r["free_upstream"] is None else "%.4f (std %s mm)" % (r["free_upstream"], mm(r["free_std"])),
-            "-" if up is None else "%.4f (std %s mm)%s" % (up, mm(at[0]["std"]), verdict(r.get("upstream_pass"))),
+            "-" if up is None else "%.4f (std %s mm)%s" % (up, mm(r["std_at_paper_tailwater"]), verdict(r.get("upstream_pass"))),
             "-" if r.get("rise_at_paper_tailwater") is None else mm(r["rise_at_paper_tailwater"]) + verdict(r.get("rise_pass")),
             "not bracketed" if r["modular_limit_tailwater"] is None else "%.4f" % r["modular_limit_tailwater"]))
     lines += ["", "Every run (steady upstream depth, its temporal standard deviation over the averaging window, "
