@@ -8,12 +8,23 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
-set(CMAKE_CXX_FLAGS_RELEASE "-O3 -march=x86-64-v2 -DNDEBUG")
+# The particle loops vectorise with AVX2 gathers where the build machine has them (x86-64-v3),
+# else SSE4.2 (v2). No flag below changes a result: without errno and FP traps GCC may
+# if-convert the weight functions' cut-off and vectorise sqrt; no fused multiply-adds
+# (-ffp-contract=off) and sums keep their order, so both levels compute the same bits.
+file(READ /proc/cpuinfo weirlab_cpuinfo LIMIT 8192)
+if(weirlab_cpuinfo MATCHES " avx2 " AND weirlab_cpuinfo MATCHES " fma ")
+  set(WEIRLAB_MARCH x86-64-v3 CACHE STRING "the -march of the Release build")
+else()
+  set(WEIRLAB_MARCH x86-64-v2 CACHE STRING "the -march of the Release build")
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -march=${WEIRLAB_MARCH} -fno-math-errno -fno-trapping-math -ffp-contract=off -DNDEBUG")
 
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(hwy REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 

@@ -20,8 +20,8 @@ add_library(mps
 )
 target_include_directories(mps PUBLIC ${CMAKE_SOURCE_DIR})
 target_include_directories(mps SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
-target_link_libraries(mps PUBLIC OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json Eigen3::Eigen ${HDF5_C_LIBRARIES})
-target_compile_definitions(mps PUBLIC WEIRLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_link_libraries(mps PUBLIC OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json Eigen3::Eigen hwy::hwy ${HDF5_C_LIBRARIES})
+target_compile_definitions(mps PUBLIC WEIRLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}" WEIRLAB_BINARY_DIR="${CMAKE_BINARY_DIR}")
 
 add_executable(mps_cli main.cpp)
 set_target_properties(mps_cli PROPERTIES OUTPUT_NAME mps)

@@ -2,6 +2,7 @@
 //   mps run SCENE --out DIR [--replace] [--threads N] [--resolution DL] [--end-time T]
 //   mps run --restart DIR [--threads N] [--end-time T]
 //   mps bench [--particles N] [--threads T] [--steps S] [--scene FILE]
+//   mps bench --scene CHANNEL_SCENE [--resolution DL] [--from T] [--span S] [--threads T]
 //   mps scene SCENE [--resolution DL] [--end-time T] [--cell-size H] [--method mps|foam]
 #include <omp.h>
 #include <unistd.h>
@@ -11,8 +12,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -32,6 +35,8 @@ const char* usage =
     "      --replace: empty an --out that holds a run of another scene first\n"
     "  mps run --restart DIR [--threads N] [--end-time T]\n"
     "  mps bench [--particles N] [--threads T] [--steps S] [--scene FILE]\n"
+    "  mps bench --scene CHANNEL_SCENE [--resolution DL] [--from T] [--span S] [--threads T]\n"
+    "      a channel scene from its state at T s (default 3; made once in build/bench/), 3 blocks of S s (default 0.05)\n"
     "  mps scene SCENE [--resolution DL] [--end-time T] [--cell-size H] [--method mps|foam]\n"
     "      validates SCENE and prints it resolved (defaults, derived geometry, size estimate) as JSON;\n"
     "      --method: check only that method's limits (the other's are warnings)\n";
@@ -144,21 +149,51 @@ int cmd_run(int argc, char** argv) {
   }
 }
 
-int cmd_bench(int argc, char** argv) {
-  const Args args(argc, argv, 2, {"--particles", "--threads", "--steps", "--scene"});
-  const int particles = args.has("--particles") ? args.integer("--particles", 100, 100000000) : 40000;
-  const int threads = args.has("--threads") ? threads_flag(args) : omp_get_max_threads();
-  const std::string path = args.has("--scene") ? args.flags.at("--scene") : std::string(WEIRLAB_SOURCE_DIR) + "/scenes/dam_break.json";
-  omp_set_num_threads(threads);
+/// The phase table of a bench: seconds and share of each phase (phase_times.hpp).
+nlohmann::ordered_json phase_table(const mps::PhaseTimes& t) {
+  nlohmann::ordered_json j;
+  const double total = t.total();
+  for (int k = 0; k < static_cast<int>(mps::Phase::count); ++k) {
+    const double s = t.seconds(static_cast<mps::Phase>(k));
+    j[std::string(mps::phase_names[k])] = {{"seconds", s}, {"share", total > 0 ? s / total : 0.0}};
+  }
+  return j;
+}
 
+/// The figures of one bench: the median and fastest block's seconds per step.
+nlohmann::ordered_json bench_json(const mps::Scene& scene, int fluid, int walls, int threads, long steps, double seconds,
+                                  std::vector<double> per_step, const mps::PhaseTimes& phases) {
+  std::sort(per_step.begin(), per_step.end());
+  const double median = per_step[per_step.size() / 2], best = per_step.front();
+  nlohmann::ordered_json j;
+  j["scene"] = scene.name;
+  j["scheme"] = scene.mps.scheme == mps::PressureScheme::semi_implicit ? "semi_implicit" : "weakly_compressible";
+  j["particles"] = fluid;
+  j["wall_and_ghost_particles"] = walls;
+  j["threads"] = threads;
+  j["steps"] = steps;
+  j["seconds"] = seconds;
+  j["blocks"] = per_step.size();
+  j["particle_steps_per_s"] = std::round(fluid / median);
+  j["particle_steps_per_s_per_thread"] = std::round(fluid / median / threads);
+  j["ns_per_particle_step"] = 1e9 * median / fluid;
+  j["ns_per_particle_step_best"] = 1e9 * best / fluid;
+  j["DL"] = scene.mps.DL;
+  j["re_over_DL"] = scene.mps.re_over_DL;
+  j["phases"] = phase_table(phases);
+  return j;
+}
+
+/// A closed scene (the dam break) scaled to `particles` fluid particles, its steps timed in blocks.
+nlohmann::ordered_json bench_scaled(const Args& args, const std::string& path, int threads) {
+  const int particles = args.has("--particles") ? args.integer("--particles", 100, 100000000) : 40000;
   // The spacing that puts `particles` fluid particles in the column, a whole number across it.
   const mps::Scene base = mps::read_scene_file(path);
   double area = 0;
   for (const auto& b : base.fluid_blocks) area += b.width() * b.height();
   const double width = base.fluid_blocks.front().width();
-  const double DL = width / std::round(width / std::sqrt(area / particles));
   mps::SceneOverrides ov;
-  ov.resolution = DL;
+  ov.resolution = width / std::round(width / std::sqrt(area / particles));
   const mps::Scene scene = mps::read_scene_file(path, ov);
   mps::Solver solver(scene, mps::build_particles(scene));
 
@@ -167,16 +202,17 @@ int cmd_bench(int argc, char** argv) {
     for (int k = 0; k < 10 || std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() < 1.0; ++k)
       if (auto f = solver.step()) throw std::runtime_error("error: " + path + ": bench: the run diverged: " + f->reason);
   }
+  solver.phase_times().reset();
   // Timed in blocks of at least 1 s (or --steps steps); the machine is shared, so the median
   // block is the figure and the fastest block is reported beside it.
   using clock = std::chrono::steady_clock;
   const long fixed = args.has("--steps") ? args.integer("--steps", 1, 1000000000) : -1;
-  const int blocks = 7;
-  std::vector<double> per_step;
+  std::vector<double> per_step, cpu_per_step;
   long steps = 0;
   double seconds = 0;
-  for (int b = 0; b < blocks; ++b) {
+  for (int b = 0; b < 7; ++b) {
     const auto start = clock::now();
+    const std::clock_t cpu_start = std::clock();
     long s = 0;
     double t = 0;
     do {
@@ -185,26 +221,93 @@ int cmd_bench(int argc, char** argv) {
       t = std::chrono::duration<double>(clock::now() - start).count();
     } while (fixed > 0 ? s < fixed : (t < 1.0 || s < 3));
     per_step.push_back(t / s);
+    cpu_per_step.push_back(double(std::clock() - cpu_start) / CLOCKS_PER_SEC / s);
     steps += s;
     seconds += t;
   }
-  std::sort(per_step.begin(), per_step.end());
-  const double median = per_step[blocks / 2], best = per_step.front();
-  const int nf = solver.fluid().size();
-  nlohmann::ordered_json j;
-  j["particles"] = nf;
-  j["wall_and_ghost_particles"] = solver.wall().size();
-  j["threads"] = threads;
-  j["steps"] = steps;
-  j["seconds"] = seconds;
-  j["blocks"] = blocks;
-  j["particle_steps_per_s"] = std::round(nf / median);
-  j["particle_steps_per_s_per_thread"] = std::round(nf / median / threads);
-  j["ns_per_particle_step"] = 1e9 * median / nf;
-  j["ns_per_particle_step_best"] = 1e9 * best / nf;
-  j["DL"] = DL;
-  j["re_over_DL"] = scene.mps.re_over_DL;
-  std::cout << j.dump() << std::endl;
+  nlohmann::ordered_json j = bench_json(scene, solver.fluid().size(), solver.wall().size(), threads, steps, seconds, per_step, solver.phase_times());
+  // CPU time of all threads: the figure that a shared machine's other jobs disturb least
+  std::sort(cpu_per_step.begin(), cpu_per_step.end());
+  j["cpu_ns_per_particle_step"] = 1e9 * cpu_per_step[cpu_per_step.size() / 2] / solver.fluid().size();
+  return j;
+}
+
+/// A channel scene (the weirs) at its own resolution or --resolution, from the state it reaches
+/// at --from seconds (a run the bench makes once into build/bench/ and reuses): three blocks,
+/// each --span simulated seconds continued from that checkpoint by the run loop itself, with its
+/// observers and output.
+nlohmann::ordered_json bench_channel(const Args& args, const std::string& path, int threads) {
+  namespace fs = std::filesystem;
+  mps::SceneOverrides ov;
+  if (args.has("--resolution")) ov.resolution = args.number("--resolution", 0);
+  const double from = args.has("--from") ? args.number("--from", 0) : 3.0;
+  const double span = args.has("--span") ? args.number("--span", 0) : 0.05;
+  ov.end_time = from;
+  const mps::Scene warm = mps::read_scene_file(path, ov);
+  char tag[128];
+  std::snprintf(tag, sizeof tag, "%s-%s-t%.6g", warm.name.c_str(), mps::scene_hash(warm).substr(0, 12).c_str(), from);
+  const std::string state = std::string(WEIRLAB_BINARY_DIR) + "/bench/" + tag;
+  auto record = [](const std::string& dir) { return nlohmann::json::parse(std::ifstream(dir + "/run.json")); };
+  mps::RunOptions opt;
+  opt.threads = threads;
+  if (!fs::exists(state + "/run.json") || record(state).value("status", "") != "completed") {
+    std::fprintf(stderr, "mps bench: the state at t = %g s, made once: %s\n", from, state.c_str());
+    opt.out_dir = state;
+    opt.replace = true;
+    if (mps::run(warm, opt) != mps::run_completed)
+      throw std::runtime_error("error: " + state + "/run.json: status: completed (the bench's state run; its reason is there)");
+  }
+  const long steps0 = record(state).at("steps").get<long>();
+  mps::PhaseTimes phases;
+  std::vector<double> per_step;
+  long steps = 0;
+  double seconds = 0;
+  nlohmann::json r;
+  for (int b = 0; b < 3; ++b) {
+    const std::string dir = state + ".timed";
+    fs::remove_all(dir);
+    fs::copy(state, dir, fs::copy_options::recursive);
+    mps::SceneOverrides more;
+    more.end_time = from + span;
+    const mps::Scene scene = mps::read_scene_file(dir + "/scene.json", more, {true, false});
+    opt.out_dir = dir;
+    opt.restart = true;
+    opt.replace = false;
+    if (mps::run(scene, opt) != mps::run_completed)
+      throw std::runtime_error("error: " + dir + "/run.json: status: completed (the bench's timed run; its reason is there)");
+    r = record(dir);
+    double t = 0;
+    for (int k = 0; k < static_cast<int>(mps::Phase::count); ++k) {
+      const double v = r.at("phase_seconds").at(std::string(mps::phase_names[k])).get<double>();
+      phases.add(static_cast<mps::Phase>(k), v);
+      t += v;
+    }
+    const long s = r.at("steps").get<long>() - steps0;
+    per_step.push_back(t / s);
+    steps += s;
+    seconds += t;
+    fs::remove_all(dir);
+  }
+  const auto& kinds = r.at("particles_by_kind");
+  nlohmann::ordered_json j = bench_json(warm, kinds.at("fluid").get<int>(), kinds.at("wall").get<int>() + kinds.at("ghost").get<int>(), threads,
+                                        steps, seconds, per_step, phases);
+  j["from"] = from;
+  j["span"] = span;
+  j["wall_s_per_simulated_s"] = seconds / (3 * span);
+  return j;
+}
+
+int cmd_bench(int argc, char** argv) {
+  const Args args(argc, argv, 2, {"--particles", "--threads", "--steps", "--scene", "--resolution", "--from", "--span"});
+  const int threads = args.has("--threads") ? threads_flag(args) : omp_get_max_threads();
+  const std::string path = args.has("--scene") ? args.flags.at("--scene") : std::string(WEIRLAB_SOURCE_DIR) + "/scenes/dam_break.json";
+  omp_set_num_threads(threads);
+  const bool channel = mps::read_scene_file(path, {}, {true, false}).inflow.has_value();
+  if (channel && args.has("--particles"))
+    throw UsageError("error: (command line): --particles: only for a closed scene (a channel scene runs at its resolution; --resolution DL)");
+  if (!channel && (args.has("--from") || args.has("--span") || args.has("--resolution")))
+    throw UsageError("error: (command line): --from, --span, --resolution: only for a channel scene (a closed one is scaled by --particles)");
+  std::cout << (channel ? bench_channel(args, path, threads) : bench_scaled(args, path, threads)).dump() << std::endl;
   return 0;
 }
 

@@ -1,6 +1,9 @@
 #include "mps/neighbour_search.hpp"
 
+#include <hwy/highway.h>
+
 #include <cmath>
+#include <cstdint>
 
 namespace mps {
 
@@ -29,6 +32,49 @@ void CellGrid::bin(const Real* x, const Real* y, int n) {
   for (int i = 0; i < n; ++i) order_[cursor_[cell_of_[i]]++] = i;
 }
 
+namespace {
+
+namespace hn = hwy::HWY_NAMESPACE;
+
+/// The offsets of the set bits of a lane mask, in order: kLanes[bits] (for up to four lanes).
+alignas(16) constexpr std::int32_t kLanes[16][4] = {
+    {0, 0, 0, 0}, {0, 0, 0, 0}, {1, 0, 0, 0}, {0, 1, 0, 0}, {2, 0, 0, 0}, {0, 2, 0, 0}, {1, 2, 0, 0}, {0, 1, 2, 0},
+    {3, 0, 0, 0}, {0, 3, 0, 0}, {1, 3, 0, 0}, {0, 1, 3, 0}, {2, 3, 0, 0}, {0, 2, 3, 0}, {1, 2, 3, 0}, {0, 1, 2, 3}};
+
+/// Appends to out[count...] the j in [begin, end) with |r_j - r_i|^2 < radius2 and j != self, in
+/// order; returns the new count. Sources are contiguous: a SIMD distance test over Lanes(d)
+/// candidates at a time, the neighbours among them stored through the lane table. Within
+/// `cap - 4` of the capacity it continues one candidate at a time, and past the capacity it
+/// reuses the last slot (the caller marks the list overflowed).
+int scan_range(const Real* xs, const Real* ys, int begin, int end, Real xi, Real yi, Real radius2, int self, int* out,
+               int count, int cap) {
+  const hn::ScalableTag<Real> d;
+  const hn::Full128<std::int32_t> di;
+  const int N = static_cast<int>(hn::Lanes(d));
+  const auto vxi = hn::Set(d, xi), vyi = hn::Set(d, yi), vr2 = hn::Set(d, radius2);
+  int j = begin;
+  if (N <= 4) {
+    for (; j + N <= end && count + 4 <= cap; j += N) {
+      const auto dx = hn::Sub(hn::LoadU(d, xs + j), vxi), dy = hn::Sub(hn::LoadU(d, ys + j), vyi);
+      const auto r2 = hn::Add(hn::Mul(dx, dx), hn::Mul(dy, dy));
+      std::uint8_t bits = 0;
+      hn::StoreMaskBits(d, hn::Lt(r2, vr2), &bits);
+      if (self >= j && self < j + N) bits &= static_cast<std::uint8_t>(~(1u << (self - j)));
+      hn::StoreU(hn::Add(hn::Load(di, kLanes[bits]), hn::Set(di, j)), di, out + count);
+      count += __builtin_popcount(bits);
+    }
+  }
+  for (; j < end; ++j) {
+    const Real dx = xs[j] - xi, dy = ys[j] - yi;
+    const bool inside = dx * dx + dy * dy < radius2 && j != self;
+    out[count < cap ? count : cap - 1] = j;
+    count += inside;
+  }
+  return count;
+}
+
+}  // namespace
+
 void find_neighbours(const CellGrid& grid, const Real* xs, const Real* ys, const Real* xt,
                      const Real* yt, int n_targets, const std::uint8_t* active, Real radius,
                      bool same_set, NeighbourList& list) {
@@ -41,14 +87,9 @@ void find_neighbours(const CellGrid& grid, const Real* xs, const Real* ys, const
     if (active == nullptr || active[i]) {
       int* out = list.index.data() + static_cast<std::size_t>(i) * cap;
       const Real xi = xt[i], yi = yt[i];
+      const int self = same_set ? i : -1;
       grid.for_each_range_around(xi, yi, [&](int begin, int end) {
-        for (int j = begin; j < end; ++j) {
-          const Real dx = xs[j] - xi, dy = ys[j] - yi;
-          if (dx * dx + dy * dy < radius2 && !(same_set && j == i)) {
-            if (count < cap) out[count] = j;
-            ++count;
-          }
-        }
+        count = scan_range(xs, ys, begin, end, xi, yi, radius2, self, out, count, cap);
       });
       if (count > cap) {
         overflow = true;

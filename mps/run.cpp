@@ -232,6 +232,7 @@ RunExit run(const Scene& scene, const RunOptions& opt) {
                    snapshots.records().back().index, snapshots.records().back().time);
       return run_diverged;
     }
+    PhaseTimes& phases = solver.phase_times();
     const Real t = solver.clock().t;
     if (t >= pr.next_probe) {
       probes.add(observers.sample(solver));
@@ -243,6 +244,7 @@ RunExit run(const Scene& scene, const RunOptions& opt) {
         record();
       }
     }
+    phases.lap(Phase::observers);
     if (t >= pr.next_snapshot) {
       snapshots.write(solver);
       probes.write();
@@ -255,6 +257,7 @@ RunExit run(const Scene& scene, const RunOptions& opt) {
       checkpoint();
       last_checkpoint = now;
     }
+    phases.lap(Phase::output);
     if (stop_requested) {
       checkpoint();
       status.status = "stopped";

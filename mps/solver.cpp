@@ -121,6 +121,8 @@ Solver::Solver(const Scene& scene, InitialParticles particles)
   dv_.assign(fluid_.size(), 0);
   ff_.reset(total_particles_, capacity);
   fw_.reset(total_particles_, capacity);
+  ff_weights_.reset(ff_);
+  fw_weights_.reset(fw_);
   wf_.reset(nw, capacity);
   if (scene.mps.scheme == PressureScheme::semi_implicit) {  // the Poisson nodes: fluid, then walls
     const std::size_t nodes = total_particles_ + nw;
@@ -141,7 +143,7 @@ Real Solver::ramp_at_(Real t) const {
 Vec2 Solver::gravity_at_(Real t) const { return ramp_at_(t) * scene_.gravity; }
 
 Real Solver::max_speed() const {
-  return max_over_particles(fluid_.size(), [&](int i) { return std::hypot(fluid_.u[i], fluid_.v[i]); });
+  return std::sqrt(max_over_particles(fluid_.size(), [&](int i) { return fluid_.u[i] * fluid_.u[i] + fluid_.v[i] * fluid_.v[i]; }));
 }
 
 // 1. Cell-linked list at x^n: bin the fluid, reorder it by cell, list the neighbours.
@@ -168,7 +170,23 @@ void Solver::find_neighbours_() {
   }
 }
 
-// 2a. LES-SPS stress at x^n from the MPS velocity gradient (walls at rest, no-slip).
+// The pair weights of fluid particle i's fluid and wall neighbours at the current positions.
+template <class W>
+void Solver::weigh_pairs_(const W& w, int i) {
+  const FluidParticles& f = fluid_;
+  ff_weights_.compute_row(w, ff_, i, f.x[i], f.y[i], f.x.data(), f.y.data());
+  if (wall_.size() > 0) fw_weights_.compute_row(w, fw_, i, f.x[i], f.y[i], wall_.x.data(), wall_.y.data());
+}
+
+CachedPairs Solver::ff_pairs_(int i) const {
+  return ff_weights_.of(ff_, i, fluid_.x[i], fluid_.y[i], fluid_.x.data(), fluid_.y.data());
+}
+CachedPairs Solver::fw_pairs_(int i) const {
+  return fw_weights_.of(fw_, i, fluid_.x[i], fluid_.y[i], wall_.x.data(), wall_.y.data());
+}
+
+// 2a. LES-SPS stress at x^n from the MPS velocity gradient (walls at rest, no-slip); the pair
+//     weights at x^n are computed here and read again by step 2's sums.
 template <class W>
 void Solver::sps_stress_(const W& w) {
   FluidParticles& f = fluid_;
@@ -176,9 +194,10 @@ void Solver::sps_stress_(const W& w) {
   const Real scale = dim / lattice_.n0;
   const bool walls = wall_.size() > 0;
   for_each_particle(f.size(), [&](int i) {
+    weigh_pairs_(w, i);
     const Vec2 u_i{f.u[i], f.v[i]};
-    Tensor2 g = velocity_gradient_sum(w, f.x[i], f.y[i], u_i, f.x.data(), f.y.data(), f.u.data(), f.v.data(), ff_.of(i));
-    if (walls) g += velocity_gradient_sum(w, f.x[i], f.y[i], u_i, wall_.x.data(), wall_.y.data(), nullptr, nullptr, fw_.of(i));
+    Tensor2 g = velocity_gradient(ff_pairs_(i), u_i, f.u.data(), f.v.data());
+    if (walls) g += velocity_gradient(fw_pairs_(i), u_i, nullptr, nullptr);
     g = scale * g;
     const SpsStress t = sps.stress(g);
     f.nu_t[i] = sps.eddy_viscosity(g);
@@ -201,17 +220,16 @@ void Solver::explicit_forces_(const W& w, Real dt) {
   if (sps) sps_stress_(w);
   const Real div_scale = dim / lattice_.n0;
   for_each_particle(f.size(), [&](int i) {
+    if (viscous && !sps) weigh_pairs_(w, i);  // with SPS, step 2a weighed the pairs at x^n
     Vec2 a = g;
     if (sps) {  // wall particles carry the stress of particle i: no SPS flux into the wall
       const SpsStress t_i{f.tau_xx[i], f.tau_xy[i], f.tau_yy[i]};
-      a += div_scale * stress_divergence_sum(w, f.x[i], f.y[i], t_i, f.x.data(), f.y.data(), f.tau_xx.data(),
-                                             f.tau_xy.data(), f.tau_yy.data(), ff_.of(i));
+      a += div_scale * stress_divergence(ff_pairs_(i), t_i, f.tau_xx.data(), f.tau_xy.data(), f.tau_yy.data());
     }
     if (viscous) {
       const Vec2 u_i{f.u[i], f.v[i]};
-      Vec2 sum = laplacian_sum(w, f.x[i], f.y[i], u_i, f.x.data(), f.y.data(), f.u.data(), f.v.data(), ff_.of(i));
-      if (walls)  // no-slip wall at rest: u_j = 0 on wall and ghost particles
-        sum += laplacian_sum(w, f.x[i], f.y[i], u_i, wall_.x.data(), wall_.y.data(), nullptr, nullptr, fw_.of(i));
+      Vec2 sum = laplacian(ff_pairs_(i), u_i, f.u.data(), f.v.data());
+      if (walls) sum += laplacian(fw_pairs_(i), u_i, nullptr, nullptr);  // no-slip wall at rest: u_j = 0
       a += visc.acceleration(sum);
     }
     f.ax_explicit[i] = a.x;
@@ -223,18 +241,21 @@ void Solver::explicit_forces_(const W& w, Real dt) {
     f.v[i] += dt * f.ay_explicit[i];
     f.x[i] += dt * f.u[i];
     f.y[i] += dt * f.v[i];
-    return dt * std::hypot(f.u[i], f.v[i]);
+    return f.u[i] * f.u[i] + f.v[i] * f.v[i];
   });
+  max_step_displacement_ = dt * std::sqrt(max_step_displacement_);
 }
 
 // 3a. Number density at x*: fluid from fluid and walls; walls from fluid plus their static part.
+//     The pair weights at x* are computed here and read again up to the pressure gradient.
 template <class W>
 void Solver::number_density_(const W& w) {
   FluidParticles& f = fluid_;
   const bool walls = wall_.size() > 0;
   for_each_particle(f.size(), [&](int i) {
-    Real n = number_density_sum(w, f.x[i], f.y[i], f.x.data(), f.y.data(), ff_.of(i));
-    if (walls) n += number_density_sum(w, f.x[i], f.y[i], wall_.x.data(), wall_.y.data(), fw_.of(i));
+    weigh_pairs_(w, i);
+    Real n = number_density(ff_pairs_(i));
+    if (walls) n += number_density(fw_pairs_(i));
     f.n[i] = n;
   });
   for_each_particle(wall_.size(), [&](int k) {
@@ -246,10 +267,9 @@ void Solver::number_density_(const W& w) {
 // The pressure of free-surface particle i with p = 0 on the water's edge DL/2 beyond it
 // (models/free_surface_pressure.hpp), its normal from its fluid and wall neighbours.
 template <class W>
-Real Solver::edge_pressure_(const W& w, int i, Vec2 g) const {
-  const FluidParticles& f = fluid_;
-  Vec2 in = inward_sum(w, f.x[i], f.y[i], f.x.data(), f.y.data(), ff_.of(i));
-  if (wall_.size() > 0) in += inward_sum(w, f.x[i], f.y[i], wall_.x.data(), wall_.y.data(), fw_.of(i));
+Real Solver::edge_pressure_(const W&, int i, Vec2 g) const {
+  Vec2 in = inward(ff_pairs_(i));
+  if (wall_.size() > 0) in += inward(fw_pairs_(i));
   return free_surface_pressure(in, g, scene_.fluid.density, scene_.mps.DL);
 }
 
@@ -452,10 +472,9 @@ void Solver::pressure_gradient_(const W& w, Real dt) {
       f.ay_pressure[i] = scale * sum.y;
     });
   } else {
-    for_each_particle(f.size(), [&](int i) {
-      Vec2 sum = pressure_gradient_toyota2005_sum(w, f.x[i], f.y[i], f.p[i], f.x.data(), f.y.data(), f.p.data(), ff_.of(i));
-      if (walls)
-        sum += pressure_gradient_toyota2005_sum(w, f.x[i], f.y[i], f.p[i], wall_.x.data(), wall_.y.data(), wall_.p.data(), fw_.of(i));
+    for_each_particle(f.size(), [&](int i) {  // the pair weights at x* of step 3a
+      Vec2 sum = pressure_gradient_toyota2005(ff_pairs_(i), f.p[i], f.p.data());
+      if (walls) sum += pressure_gradient_toyota2005(fw_pairs_(i), f.p[i], wall_.p.data());
       f.ax_pressure[i] = scale * sum.x;
       f.ay_pressure[i] = scale * sum.y;
     });
@@ -466,8 +485,10 @@ void Solver::pressure_gradient_(const W& w, Real dt) {
     f.v[i] += dt * f.ay_pressure[i];
     f.x[i] += dt * dt * f.ax_pressure[i];
     f.y[i] += dt * dt * f.ay_pressure[i];
-    return std::hypot(f.ax_explicit[i] + f.ax_pressure[i], f.ay_explicit[i] + f.ay_pressure[i]);
+    const Real ax = f.ax_explicit[i] + f.ax_pressure[i], ay = f.ay_explicit[i] + f.ay_pressure[i];
+    return ax * ax + ay * ay;
   });
+  max_accel_ = std::sqrt(max_accel_);
 }
 
 // 4b. Collisions (Koshizuka et al. 1998) on u^{n+1}, x^{n+1}: du from the pre-collision velocities.
@@ -553,24 +574,40 @@ Real Solver::stable_dt_() const {
 template <class W>
 void Solver::step_(const W& w) {
   const Real dt = clock_.dt;
+  PhaseTimes& t = phase_times_;
+  t.start();
   find_neighbours_();            // 1
+  t.lap(Phase::neighbours);
   explicit_forces_(w, dt);       // 2
+  t.lap(Phase::explicit_forces);
   number_density_(w);            // 3
+  t.lap(Phase::number_density);
   pressure_(w);
   if (scene_.mps.scheme == PressureScheme::semi_implicit) semi_implicit_pressure_(w, dt);
+  t.lap(Phase::pressure);
   pressure_gradient_(w, dt);     // 4
+  t.lap(Phase::gradient);
   if (scene_.mps.collision.enabled) collisions_(dt);
   if (scene_.settling.enabled) settle_(dt);
+  t.lap(Phase::collisions);
   if (open()) open_boundaries_(dt);  // 5
+  t.lap(Phase::open_boundaries);
   clock_.t += dt;                // 6
   ++clock_.step;
   stats_.dt_min = stats_.dt_max > 0 ? std::min(stats_.dt_min, dt) : dt;
   stats_.dt_max = std::max(stats_.dt_max, dt);
   clock_.dt = next_dt_();
+  t.lap(Phase::time_step);
 }
 
 std::optional<HealthFailure> Solver::step() {
   std::visit([&](const auto& w) { step_(w); }, weight_);
+  auto failure = health_();
+  phase_times_.lap(Phase::health);
+  return failure;
+}
+
+std::optional<HealthFailure> Solver::health_() const {
   char buf[256];
   if (ff_.overflow || fw_.overflow || wf_.overflow) {
     std::snprintf(buf, sizeof buf, "number density beyond bound: a particle has more than %d neighbours within re", ff_.capacity);

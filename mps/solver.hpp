@@ -23,9 +23,11 @@
 #include "mps/health.hpp"
 #include "mps/lattice.hpp"
 #include "mps/neighbour_search.hpp"
+#include "mps/operators/pairs.hpp"
 #include "mps/operators/pressure_poisson.hpp"
 #include "mps/operators/weight_function.hpp"
 #include "mps/particles.hpp"
+#include "mps/phase_times.hpp"
 #include "mps/scene.hpp"
 
 namespace mps {
@@ -65,6 +67,9 @@ class Solver {
   Real re() const { return re_; }
   Real max_speed() const;
   const StepStatistics& statistics() const { return stats_; }
+  /// Wall time per phase of the steps so far; the run loop charges its observers and output here.
+  PhaseTimes& phase_times() { return phase_times_; }
+  const PhaseTimes& phase_times() const { return phase_times_; }
   /// Recomputes n, p of fluid and walls at the current positions (after a restart load or at t = 0).
   void refresh_diagnostics();
 
@@ -83,6 +88,9 @@ class Solver {
 
  private:
   void find_neighbours_();
+  template <class W> void weigh_pairs_(const W& w, int i);
+  CachedPairs ff_pairs_(int i) const;
+  CachedPairs fw_pairs_(int i) const;
   template <class W> void sps_stress_(const W& w);
   template <class W> void explicit_forces_(const W& w, Real dt);
   template <class W> void number_density_(const W& w);
@@ -95,6 +103,7 @@ class Solver {
   void settle_(Real dt);
   void open_boundaries_(Real dt);
   template <class W> void step_(const W& w);
+  std::optional<HealthFailure> health_() const;
   Real next_dt_() const;
   Real stable_dt_() const;  // the adaptive limit of step 6
   Real ramp_at_(Real t) const;  // the start-up ramp's fraction, 0..1 (scene.gravity_ramp_time)
@@ -110,6 +119,9 @@ class Solver {
   CellGrid fluid_grid_, wall_grid_;
   NeighbourList ff_, fw_, wf_;  // fluid->fluid, fluid->wall, wall->fluid
   NeighbourList ww_;            // wall->wall (fixed): the semi-implicit scheme's wall rows
+  // w_ij, w_ij/r^2 of ff_ and fw_ at one stage's positions: x^n in the explicit forces (with SPS,
+  // whose three sums share them), then x* from the number density to the pressure gradient
+  PairWeights ff_weights_, fw_weights_;
   // the semi-implicit scheme: the Poisson equation on fluid + wall nodes (fluid first), reused
   PressurePoisson ppe_;
   std::vector<Real> node_x_, node_y_, node_p_, node_source_;
@@ -117,6 +129,7 @@ class Solver {
   std::vector<std::uint8_t> node_dirichlet_;
   std::optional<std::string> ppe_failure_;
   StepStatistics stats_;
+  PhaseTimes phase_times_;
   Clock clock_;
   Real max_step_displacement_ = 0, max_accel_ = 0;
   // reorder scratch (reused every step)

@@ -75,6 +75,10 @@ void write_run_record(const std::string& path, const Solver& solver, int threads
                              {"divergence", s.mps.ppe.divergence == PpeDivergence::mps ? "mps" : "number_density_rate"},
                              {"pair_term", s.mps.ppe.pair_term_implicit ? "implicit" : "explicit"},
                              {"linear_solver", s.mps.ppe.pair_term_implicit ? "bicgstab" : "conjugate_gradient"}};
+  // wall seconds per phase of the steps since the run (or its restart) began (phase_times.hpp)
+  const PhaseTimes& pt = solver.phase_times();
+  for (int k = 0; k < static_cast<int>(Phase::count); ++k)
+    j["phase_seconds"][std::string(phase_names[k])] = pt.seconds(static_cast<Phase>(k));
   j["threads"] = threads;
   j["wall_seconds"] = wall_seconds;
   j["cpu_seconds"] = cpu_seconds;

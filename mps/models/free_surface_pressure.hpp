@@ -11,24 +11,29 @@
 //
 // (the sum over the particle's fluid and wall neighbours points into the water). The dynamic
 // part rho0 (Du/Dt . n) DL/2 is left out: zero in still water, at most rho0 |a| DL/2 elsewhere.
+#include <algorithm>
 #include <cmath>
 #include <span>
 
+#include "mps/operators/pairs.hpp"
 #include "mps/types.hpp"
 
 namespace mps {
 
 /// sum_j (r_j - r_i) w_ij over one neighbour set: the direction into the water at a surface
+template <class P>
+Vec2 inward(const P& pairs) {
+  Vec2 s;
+  pairs.each([&](int, Real dx, Real dy, auto w) {
+    s.x += w.value() * dx;
+    s.y += w.value() * dy;
+  });
+  return s;
+}
+
 template <class W>
 Vec2 inward_sum(const W& w, Real xi, Real yi, const Real* xj, const Real* yj, std::span<const int> js) {
-  Vec2 s;
-  for (const int j : js) {
-    const Real dx = xj[j] - xi, dy = yj[j] - yi;
-    const Real wij = w.of_r2(dx * dx + dy * dy);
-    s.x += wij * dx;
-    s.y += wij * dy;
-  }
-  return s;
+  return inward(Pairs<W>{w, xi, yi, xj, yj, js});
 }
 
 /// p_i = rho0 max(0, -g . n_i) DL/2 with n_i = -inward / |inward| (0 where the sum vanishes)

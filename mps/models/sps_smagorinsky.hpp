@@ -46,19 +46,22 @@ struct LesSps {
 /// Neighbour sum of the tensor divergence; tau of the sources in (txx, txy, tyy), or null for
 /// sources that carry the stress of particle i itself (wall and ghost particles: no SPS flux
 /// into the wall, whose shear is the laminar term's). The caller scales the total by d/n0.
+template <class P>
+Vec2 stress_divergence(const P& pairs, const SpsStress& t_i, const Real* txx, const Real* txy, const Real* tyy) {
+  Vec2 a;
+  if (!txx) return a;
+  pairs.each([&](int j, Real dx, Real dy, auto w) {
+    const Real f = w.over_r2();
+    a.x += f * ((txx[j] - t_i.xx) * dx + (txy[j] - t_i.xy) * dy);
+    a.y += f * ((txy[j] - t_i.xy) * dx + (tyy[j] - t_i.yy) * dy);
+  });
+  return a;
+}
+
 template <class W>
 Vec2 stress_divergence_sum(const W& w, Real xi, Real yi, const SpsStress& t_i, const Real* xj, const Real* yj,
                            const Real* txx, const Real* txy, const Real* tyy, std::span<const int> js) {
-  Vec2 a;
-  if (!txx) return a;
-  for (const int j : js) {
-    const Real dx = xj[j] - xi, dy = yj[j] - yi;
-    const Real r2 = dx * dx + dy * dy;
-    const Real f = w.of_r2(r2) / r2;
-    a.x += f * ((txx[j] - t_i.xx) * dx + (txy[j] - t_i.xy) * dy);
-    a.y += f * ((txy[j] - t_i.xy) * dx + (tyy[j] - t_i.yy) * dy);
-  }
-  return a;
+  return stress_divergence(Pairs<W>{w, xi, yi, xj, yj, js}, t_i, txx, txy, tyy);
 }
 
 }  // namespace mps

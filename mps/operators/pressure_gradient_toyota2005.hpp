@@ -7,22 +7,26 @@
 // Returns the sum over one neighbour set; the caller scales the total by d/n0.
 #include <span>
 
+#include "mps/operators/pairs.hpp"
 #include "mps/types.hpp"
 
 namespace mps {
 
+template <class P>
+Vec2 pressure_gradient_toyota2005(const P& pairs, Real p_i, const Real* p) {
+  Vec2 g;
+  pairs.each([&](int j, Real dx, Real dy, auto w) {
+    const Real f = (p_i + p[j]) * w.over_r2();
+    g.x += f * dx;
+    g.y += f * dy;
+  });
+  return g;
+}
+
 template <class W>
 Vec2 pressure_gradient_toyota2005_sum(const W& w, Real xi, Real yi, Real p_i, const Real* xj,
                                       const Real* yj, const Real* p, std::span<const int> js) {
-  Vec2 g;
-  for (const int j : js) {
-    const Real dx = xj[j] - xi, dy = yj[j] - yi;
-    const Real r2 = dx * dx + dy * dy;
-    const Real f = (p_i + p[j]) * w.of_r2(r2) / r2;
-    g.x += f * dx;
-    g.y += f * dy;
-  }
-  return g;
+  return pressure_gradient_toyota2005(Pairs<W>{w, xi, yi, xj, yj, js}, p_i, p);
 }
 
 }  // namespace mps

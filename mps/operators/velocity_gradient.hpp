@@ -7,6 +7,7 @@
 // Returns the sum over one neighbour set; the caller scales the total by d/n0.
 #include <span>
 
+#include "mps/operators/pairs.hpp"
 #include "mps/types.hpp"
 
 namespace mps {
@@ -19,21 +20,24 @@ struct Tensor2 {
 inline Tensor2 operator*(Real s, Tensor2 t) { return {s * t.ux, s * t.uy, s * t.vx, s * t.vy}; }
 
 /// Pass null (uj, vj) for sources at rest (no-slip wall and ghost particles).
-template <class W>
-Tensor2 velocity_gradient_sum(const W& w, Real xi, Real yi, Vec2 u_i, const Real* xj, const Real* yj,
-                              const Real* uj, const Real* vj, std::span<const int> js) {
+template <class P>
+Tensor2 velocity_gradient(const P& pairs, Vec2 u_i, const Real* uj, const Real* vj) {
   Tensor2 g;
-  for (const int j : js) {
-    const Real dx = xj[j] - xi, dy = yj[j] - yi;
-    const Real r2 = dx * dx + dy * dy;
-    const Real f = w.of_r2(r2) / r2;
+  pairs.each([&](int j, Real dx, Real dy, auto w) {
+    const Real f = w.over_r2();
     const Real du = (uj ? uj[j] : Real(0)) - u_i.x, dv = (vj ? vj[j] : Real(0)) - u_i.y;
     g.ux += f * du * dx;
     g.uy += f * du * dy;
     g.vx += f * dv * dx;
     g.vy += f * dv * dy;
-  }
+  });
   return g;
+}
+
+template <class W>
+Tensor2 velocity_gradient_sum(const W& w, Real xi, Real yi, Vec2 u_i, const Real* xj, const Real* yj,
+                              const Real* uj, const Real* vj, std::span<const int> js) {
+  return velocity_gradient(Pairs<W>{w, xi, yi, xj, yj, js}, u_i, uj, vj);
 }
 
 }  // namespace mps

@@ -17,16 +17,22 @@ namespace mps {
 struct CubicSpiky {
   static constexpr std::string_view name = "cubic_spiky";
   Real re;
+  Real inv_re = 1 / re;
   Real operator()(Real r) const {
     if (r >= re) return 0;
-    const Real s = 1 - r / re;
+    const Real s = 1 - r * inv_re;
     return s * s * s;
   }
-  Real of_r2(Real r2) const { return r2 < re * re ? (*this)(std::sqrt(r2)) : Real(0); }
+  /// w of r^2, without a branch (the neighbour loops vectorise): max(0, 1 - r/re)^3
+  Real of_r2(Real r2) const {
+    const Real d = 1 - std::sqrt(r2) * inv_re;
+    const Real s = d > 0 ? d : Real(0);
+    return s * s * s;
+  }
   /// dw/dr
   Real derivative(Real r) const {
     if (r >= re) return 0;
-    const Real s = 1 - r / re;
+    const Real s = 1 - r * inv_re;
     return -3 * s * s / re;
   }
 };
@@ -35,7 +41,11 @@ struct KoshizukaOka1996 {
   static constexpr std::string_view name = "koshizuka_oka_1996";
   Real re;
   Real operator()(Real r) const { return r < re ? re / r - 1 : Real(0); }
-  Real of_r2(Real r2) const { return r2 < re * re ? re / std::sqrt(r2) - 1 : Real(0); }
+  /// w of r^2, without a branch: max(0, re/r - 1)
+  Real of_r2(Real r2) const {
+    const Real w = re / std::sqrt(r2) - 1;
+    return w > 0 ? w : Real(0);
+  }
   /// dw/dr
   Real derivative(Real r) const { return r < re ? -re / (r * r) : Real(0); }
 };

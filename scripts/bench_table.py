@@ -1,0 +1,67 @@
+#!/usr/bin/python3
+"""The tables of docs/performance.md from `mps bench` JSON lines (stdin or files).
+
+usage: scripts/bench_table.py [FILE ...]
+
+Prints one throughput table (a row per bench) and, for every bench, its phase table: the
+wall seconds and share of each phase of the step and of the run loop (mps/phase_times.hpp).
+"""
+import argparse
+import json
+import sys
+
+
+def rows(lines):
+    for line in lines:
+        line = line.strip()
+        if line.startswith("{"):
+            yield json.loads(line)
+
+
+def throughput_table(benches):
+    out = ["| scene | scheme | fluid particles | wall + ghost | threads | steps | particle-steps/s (median) | ns per particle-step, median / best |",
+           "|---|---|---|---|---|---|---|---|"]
+    for b in benches:
+        out.append(f"| {b.get('scene', 'dam_break')} | {b.get('scheme', 'weakly_compressible')} | {b['particles']} | {b['wall_and_ghost_particles']} | "
+                   f"{b['threads']} | {b['steps']} | {b['particle_steps_per_s'] / 1e6:.2f} M | "
+                   f"{b['ns_per_particle_step']:.0f} / {b['ns_per_particle_step_best']:.0f} |")
+    return "\n".join(out)
+
+
+def phase_table(benches):
+    names = list(benches[0]["phases"])
+    head = "| phase | " + " | ".join(f"{b['scene']} {b['particles'] // 1000} k, {b['threads']} thr." for b in benches) + " |"
+    out = [head, "|---|" + "---|" * len(benches)]
+    for n in names:
+        cells = []
+        for b in benches:
+            p = b["phases"][n]
+            steps = max(b["steps"], 1)
+            cells.append(f"{1e9 * p['seconds'] / steps / b['particles']:.0f} ns ({100 * p['share']:.1f}%)")
+        out.append(f"| {n} | " + " | ".join(cells) + " |")
+    return "\n".join(out)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("files", nargs="*", help="files of `mps bench` JSON lines (default: stdin)")
+    args = ap.parse_args()
+    lines = []
+    if args.files:
+        for f in args.files:
+            with open(f) as fh:
+                lines += fh.readlines()
+    else:
+        lines = sys.stdin.readlines()
+    benches = list(rows(lines))
+    if not benches:
+        sys.exit("error: (input): no `mps bench` JSON lines")
+    print(throughput_table(benches))
+    print()
+    print("Per phase, ns per fluid particle-step (share of the step):")
+    print()
+    print(phase_table([b for b in benches if "phases" in b]))
+
+
+if __name__ == "__main__":
+    main()
