@@ -381,7 +381,7 @@ Scene parse_scene(const json& j, const std::string& file, SceneChecks checks) {
     s.mps.scheme = scheme == "semi_implicit" ? PressureScheme::semi_implicit : PressureScheme::weakly_compressible;
     if (s.mps.scheme == PressureScheme::weakly_compressible) {
       if (pr) {
-        for (const char* k : {"source", "relaxation", "divergence", "gradient", "pair_term", "tolerance", "max_iterations", "clip_negative"})
+        for (const char* k : {"source", "relaxation", "divergence", "gradient", "pair_term", "tolerance", "max_iterations", "preconditioner", "clip_negative"})
           if (pr->has(k)) pr->fail(pr->full(k), "no key: it belongs to mps.pressure.scheme = \"semi_implicit\" (the weakly compressible scheme has no Poisson equation)");
         s.mps.wc_surface_at_edge = pr->choice("surface_pressure", {"edge", "particle"}, "particle") == "edge";
         pr->finish();
@@ -410,6 +410,8 @@ Scene parse_scene(const json& j, const std::string& file, SceneChecks checks) {
       const Real it = pr->number("max_iterations", Range{1, 1e6}, "(a whole number)", s.mps.ppe.max_iterations);
       if (it != std::floor(it)) pr->fail(pr->full("max_iterations"), "a whole number in [1, 1e+06], got " + fmt(it));
       s.mps.ppe.max_iterations = static_cast<int>(it);
+      s.mps.ppe.preconditioner = pr->choice("preconditioner", {"jacobi", "incomplete_factorisation"}, "jacobi") == "jacobi"
+                                     ? PpePreconditioner::jacobi : PpePreconditioner::incomplete_factorisation;
       s.mps.clip_negative_pressure = pr->boolean("clip_negative", true);
       s.mps.ppe.surface_at_edge = pr->choice("surface_pressure", {"edge", "particle"}, "edge") == "edge";
       s.mps.ppe.gradient = pr->choice("gradient", {"toyota_2005", "koshizuka_oka_1996"}, "toyota_2005") == "toyota_2005"

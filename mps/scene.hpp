@@ -29,6 +29,8 @@ enum class PpeGradient { toyota_2005, koshizuka_oka_1996 };
 /// The velocity divergence in the mixed source: from the rate of change of the number density,
 /// -(1/n0) Dn/Dt (Khayyer & Gotoh 2009), or the MPS divergence operator (Tanaka & Masunaga 2010).
 enum class PpeDivergence { number_density_rate, mps };
+/// The Krylov solve's preconditioner (operators/pressure_poisson.hpp).
+enum class PpePreconditioner { jacobi, incomplete_factorisation };
 enum class FoamTurbulence { laminar, kOmegaSST };
 
 struct Scene {
@@ -176,6 +178,7 @@ struct Scene {
       /// matrix (`implicit`, operators/pressure_pair_divergence.hpp) or left to the next step.
       bool pair_term_implicit = true;
       Real tolerance = 1e-8;      // relative residual |b - A p| / |b| of the linear solve
+      PpePreconditioner preconditioner = PpePreconditioner::jacobi;
       int max_iterations = 2000;  // a solve that needs more stops the run as diverged
       /// The Dirichlet value on free-surface particles (models/free_surface_pressure.hpp): p = 0
       /// at the water's edge DL/2 out (`edge`, the default) or on the particle (`particle`).

@@ -125,6 +125,7 @@ Solver::Solver(const Scene& scene, InitialParticles particles)
   fw_weights_.reset(fw_);
   wf_.reset(nw, capacity);
   if (scene.mps.scheme == PressureScheme::semi_implicit) {  // the Poisson nodes: fluid, then walls
+    ppe_.use_incomplete_factorisation(scene.mps.ppe.preconditioner == PpePreconditioner::incomplete_factorisation);
     const std::size_t nodes = total_particles_ + nw;
     for (auto* a : {&node_x_, &node_y_, &node_p_, &node_source_}) a->reserve(nodes);
     node_dirichlet_.reserve(nodes);

@@ -2,7 +2,8 @@
 // full lattice: with p = x^2 + y^2 given on the outer band (Dirichlet) and the source its MPS
 // Laplacian, 4 (exact on a full lattice: the lambda correction), the unique solution inside is
 // x^2 + y^2, found to the solver's tolerance; a second solve starts from it and needs no
-// iteration; nodes that are all Dirichlet leave nothing to solve.
+// iteration; nodes that are all Dirichlet leave nothing to solve. The incomplete Cholesky
+// preconditioner finds the same solution in fewer iterations than the diagonal one.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -53,6 +54,35 @@ TEST(PressurePoisson, RecoversAQuadraticFieldInsideADirichletBand) {
   const auto none = ppe.solve(w, 1.0, n, L.x.data(), L.y.data(), all.data(), source.data(), q.data(), neighbours, tol, 1000);
   EXPECT_EQ(none.unknowns, 0);
   EXPECT_EQ(q, p);
+}
+
+TEST(PressurePoisson, IncompleteCholeskyFindsTheSameFieldInFewerIterations) {
+  const double DL = 0.004, re = 3.5 * DL;
+  const CubicSpiky w{re};
+  const LatticeConstants lc = lattice_constants(w, DL);
+  const test::Lattice L = test::make_lattice(DL, re, 24, 0.37, -0.21);
+  const int n = static_cast<int>(L.x.size());
+  std::vector<std::uint8_t> dirichlet(n, 1);
+  for (const int i : L.interior) dirichlet[i] = 0;
+  auto phi = [&](int i) { return L.x[i] * L.x[i] + L.y[i] * L.y[i]; };
+  auto neighbours = [&](int i, auto&& f) { for (const int j : L.neighbours[i]) f(j); };
+  const double tol = 1e-10;
+  int iterations[2] = {0, 0};
+  for (const bool incomplete : {false, true}) {
+    std::vector<double> p(n), source(n, 4.0);
+    for (int i = 0; i < n; ++i) p[i] = dirichlet[i] ? phi(i) : 0.0;
+    PressurePoisson ppe;
+    ppe.use_incomplete_factorisation(incomplete);
+    const auto r = ppe.solve(w, 2.0 * dim / (lc.lambda * lc.n0), n, L.x.data(), L.y.data(), dirichlet.data(), source.data(),
+                             p.data(), neighbours, tol, 1000);
+    EXPECT_TRUE(r.converged);
+    EXPECT_LE(r.residual, tol);
+    double worst = 0;
+    for (const int i : L.interior) worst = std::max(worst, std::abs(p[i] - phi(i)) / phi(i));
+    EXPECT_LT(worst, 1e-8) << (incomplete ? "incomplete Cholesky" : "Jacobi") << ": relative error inside";
+    iterations[incomplete] = r.iterations;
+  }
+  EXPECT_LT(iterations[1], iterations[0]) << "Jacobi " << iterations[0] << " iterations, incomplete Cholesky " << iterations[1];
 }
 
 }  // namespace

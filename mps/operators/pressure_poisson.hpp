@@ -12,14 +12,18 @@
 // a weighted graph Laplacian plus the Dirichlet neighbours' weights on the diagonal: symmetric,
 // positive definite wherever each connected set of unknowns touches a Dirichlet node. It is kept
 // in CSR arrays whose capacity survives from one solve to the next (no allocation once they have
-// grown to the problem's size) and solved by Eigen's conjugate gradient with the Jacobi
-// (diagonal) preconditioner, to the relative residual |b - M p| / |b| <= tolerance.
+// grown to the problem's size) and solved by Eigen's conjugate gradient to the relative residual
+// |b - M p| / |b| <= tolerance, preconditioned by the matrix's diagonal (Jacobi) or by its
+// incomplete Cholesky factorisation (Eigen's IncompleteCholesky, zero fill beyond a few entries
+// per column; factorised afresh each solve, since the matrix changes with the particles).
 //
 // An extra operator C on the same stencil (the pair term of Toyota's gradient,
 // pressure_pair_divergence.hpp) turns the equation into <lap p> + C p = s: row i gains c_ij on
 // every neighbour j and c_ii on its diagonal, the matrix is no longer symmetric and the solve is
-// Eigen's BiCGSTAB with the same preconditioner.
+// Eigen's BiCGSTAB, preconditioned by the diagonal or by an incomplete LU factorisation with
+// threshold dropping (Eigen's IncompleteLUT).
 #include <Eigen/IterativeLinearSolvers>
+#include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 #include <cmath>
 #include <cstdint>
@@ -99,8 +103,11 @@ class PressurePoisson {
     const Eigen::Map<const Eigen::VectorXd> b(b_.data(), m);
     Eigen::Map<Eigen::VectorXd> sol(p_.data(), m);
     bool success;
-    if (extra.active) success = run_(bicgstab_, M, b, sol, tolerance, max_iterations, res);
-    else success = run_(cg_, M, b, sol, tolerance, max_iterations, res);
+    const bool jacobi = !incomplete_factorisation_;
+    if (extra.active) success = jacobi ? run_(bicgstab_, M, b, sol, tolerance, max_iterations, res)
+                                       : run_(bicgstab_ilu_, M, b, sol, tolerance, max_iterations, res);
+    else success = jacobi ? run_(cg_, M, b, sol, tolerance, max_iterations, res)
+                          : run_(cg_ic_, M, b, sol, tolerance, max_iterations, res);
     const Real bn = b.norm();
     res.residual = bn > 0 ? (b - M * sol).norm() / bn : Real(0);
     res.converged = success && res.residual <= tolerance * 1.0000001;
@@ -108,6 +115,9 @@ class PressurePoisson {
       if (unknown_[i] >= 0) p[i] = p_[unknown_[i]];
     return res;
   }
+
+  /// The preconditioner: the diagonal (false) or an incomplete factorisation (true).
+  void use_incomplete_factorisation(bool on) { incomplete_factorisation_ = on; }
 
  private:
   using Matrix = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
@@ -143,6 +153,9 @@ class PressurePoisson {
   std::vector<double> values_, b_, p_;
   Eigen::ConjugateGradient<Matrix, Eigen::Lower | Eigen::Upper, Eigen::DiagonalPreconditioner<double>> cg_;
   Eigen::BiCGSTAB<Matrix, Eigen::DiagonalPreconditioner<double>> bicgstab_;
+  Eigen::ConjugateGradient<Matrix, Eigen::Lower | Eigen::Upper, Eigen::IncompleteCholesky<double, Eigen::Lower | Eigen::Upper>> cg_ic_;
+  Eigen::BiCGSTAB<Matrix, Eigen::IncompleteLUT<double, int>> bicgstab_ilu_;
+  bool incomplete_factorisation_ = false;
 };
 
 }  // namespace mps
