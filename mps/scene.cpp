@@ -2,6 +2,7 @@
 
 #include "mps/geometry.hpp"
 #include "mps/lattice.hpp"
+#include "mps/observers/hydraulics.hpp"
 #include "mps/operators/weight_function.hpp"
 
 #include <algorithm>
@@ -773,6 +774,7 @@ nlohmann::ordered_json resolved_json(const Scene& s) {
   j["flow_hash"] = flow_hash(s);
   j["gravity"] = {s.gravity.x, s.gravity.y};
   j["gravity_ramp_time"] = s.gravity_ramp_time;
+  if (s.settling.enabled) j["settling"] = {{"until", s.settling.until}, {"damping_time", s.settling.damping_time}};
   j["fluid"] = {{"density", s.fluid.density}, {"kinematic_viscosity", s.fluid.kinematic_viscosity}};
   j["domain"] = box(s.domain);
   j["walls"] = oj::array();
@@ -784,6 +786,8 @@ nlohmann::ordered_json resolved_json(const Scene& s) {
     j["fluid_blocks"].push_back(b);
   }
   j["time"] = {{"end", s.time.end}, {"snapshot_interval", s.time.snapshot_interval}, {"probe_interval", s.time.probe_interval}};
+  // the steady-state criterion both methods and the scripts apply (observers/hydraulics.hpp)
+  j["steady_state"] = {{"window", steady_window}, {"drift", steady_drift}};
   if (s.channel) {
     const auto& c = *s.channel;
     j["channel"] = {{"breadth", c.breadth},     {"x_in", c.x_in()},           {"x_out", c.x_out()},
@@ -814,6 +818,7 @@ nlohmann::ordered_json resolved_json(const Scene& s) {
     }
     j["observers"] = o;
   }
+  j["mps"] = {{"resolution", s.mps.DL}, {"free_surface_beta", s.mps.beta}};
   if (s.foam) {
     const auto& f = *s.foam;
     oj fo{{"cell_size", f.cell_size},
