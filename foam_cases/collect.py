@@ -23,8 +23,9 @@ import math
 import os
 import sys
 
-STEADY_WINDOW = 5.0     # s: steady when the mean upstream depth over it drifts less than STEADY_DRIFT
-STEADY_DRIFT = 0.0005   # m
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "scripts"))
+from weirlab import files, readers  # noqa: E402
+from weirlab.cli import Parser  # noqa: E402
 
 
 def times(d):
@@ -72,12 +73,10 @@ def crossing(points, values):
 
 
 def write_csv(path, header, rows):
-    tmp = path + ".tmp"
-    with open(tmp, "w") as f:
+    with files.atomic_open(path) as f:
         f.write(",".join(header) + "\n")
         for r in rows:
             f.write(",".join("%.9g" % v for v in r) + "\n")
-    os.replace(tmp, path)
 
 
 def vertical_surface(rows):
@@ -89,6 +88,8 @@ def vertical_surface(rows):
 
 def main(case, out):
     plan = json.load(open(os.path.join(case, "sampling.json")))
+    scene_file = os.path.join(out, "scene.json")  # the resolved scene foam_run keeps
+    window, drift = readers.steady_window(readers.read_json(scene_file), scene_file)
     pp = os.path.join(case, "postProcessing")
     rho_w, rho_a, b = plan["rho_water"], plan["rho_air"], plan["thickness"]
     report = {}
@@ -175,20 +176,20 @@ def main(case, out):
     # ---- steadiness and the hydraulics of a channel --------------------------------------------
     if "upstream" in plan:
         series = [(t, v["upstream_depth"]) for t, v in sorted(probes.items()) if "upstream_depth" in v]
-        # steady: the upstream depth's mean over the last 5 s differs from its mean over the 5 s
-        # before by less than 0.5 mm (the mean level no longer drifts; a seiche about it is
-        # reported as the range over the last window)
+        # steady: the upstream depth's mean over the last window (5 s) differs from its mean over
+        # the window before by less than the drift (0.5 mm): the mean level no longer drifts; a
+        # seiche about it is reported as the range over the last window
         steady_at = None
         for (t, _) in series:
-            if t < series[0][0] + 2 * STEADY_WINDOW:
+            if t < series[0][0] + 2 * window:
                 continue
-            a = [d for (s, d) in series if t - STEADY_WINDOW < s <= t]
-            b = [d for (s, d) in series if t - 2 * STEADY_WINDOW < s <= t - STEADY_WINDOW]
-            if a and b and abs(sum(a) / len(a) - sum(b) / len(b)) < STEADY_DRIFT:
+            a = [d for (s, d) in series if t - window < s <= t]
+            b = [d for (s, d) in series if t - 2 * window < s <= t - window]
+            if a and b and abs(sum(a) / len(a) - sum(b) / len(b)) < drift:
                 steady_at = t
                 break
         t_end = series[-1][0] if series else 0.0
-        last = [(t, v) for t, v in sorted(probes.items()) if t >= t_end - STEADY_WINDOW]
+        last = [(t, v) for t, v in sorted(probes.items()) if t >= t_end - window]
 
         def mean(col):
             vals = [v[col] for _, v in last if col in v and not math.isnan(v[col])]
@@ -197,12 +198,12 @@ def main(case, out):
         report = {
             "upstream_station_x": plan["upstream"]["x"],
             "upstream_depth": mean("upstream_depth"),
-            "averaging_window_s": [max(0.0, t_end - STEADY_WINDOW), t_end],
+            "averaging_window_s": [max(0.0, t_end - window), t_end],
             "steady": steady_at is not None,
             "steady_at": steady_at,
-            "steady_criterion": "the mean upstream depth over %g s drifts < %g m from the %g s before" % (STEADY_WINDOW, STEADY_DRIFT, STEADY_WINDOW),
-            "upstream_depth_range": [min(d for (s, d) in series if s >= t_end - STEADY_WINDOW),
-                                     max(d for (s, d) in series if s >= t_end - STEADY_WINDOW)] if series else None,
+            "steady_criterion": "the mean upstream depth over %g s drifts < %g m from the %g s before" % (window, drift, window),
+            "upstream_depth_range": [min(d for (s, d) in series if s >= t_end - window),
+                                     max(d for (s, d) in series if s >= t_end - window)] if series else None,
             "q_target": plan["q"],
             "q_in": mean("q_in"),
             "q_out": mean("q_out"),
@@ -211,17 +212,19 @@ def main(case, out):
             report["q_in_deviation"] = report["q_in"] / plan["q"] - 1
         if surface:  # the depth at the last station, averaged over the same window
             x_last = max(s[1] for s in surface)
-            tail = [s[2] for s in surface if s[1] == x_last and s[0] >= t_end - STEADY_WINDOW and not math.isnan(s[2])]
+            tail = [s[2] for s in surface if s[1] == x_last and s[0] >= t_end - window and not math.isnan(s[2])]
             report["downstream_station_x"] = x_last
             report["downstream_depth"] = sum(tail) / len(tail) - plan["stations"][-1]["bed"] if tail else None
-        tmp = os.path.join(out, "hydraulics.json.tmp")
-        with open(tmp, "w") as f:
-            json.dump(report, f, indent=2)
-        os.replace(tmp, os.path.join(out, "hydraulics.json"))
+        files.write_json(os.path.join(out, "hydraulics.json"), report)
     print(json.dumps({"surface_rows": len(surface), "probe_rows": len(probes), **report}))
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 3:
-        sys.exit(__doc__)
-    main(sys.argv[1], sys.argv[2])
+    ap = Parser(__doc__)
+    ap.add_argument("case", metavar="CASE_DIR", help="the interFoam case (its sampling.json, postProcessing/)")
+    ap.add_argument("out", metavar="OUT_DIR", help="where the CSV files go (its scene.json: the resolved scene)")
+    a = ap.parse()
+    try:
+        main(a.case, a.out)
+    except readers.InputError as e:
+        sys.exit(str(e))

@@ -18,6 +18,10 @@ import re
 import subprocess
 import sys
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "scripts"))
+from weirlab import files  # noqa: E402
+from weirlab.cli import Parser  # noqa: E402
+
 
 def main(case, out, t0, t1):
     t0, t1 = float(t0), float(t1)
@@ -46,14 +50,15 @@ def main(case, out, t0, t1):
     path = os.path.join(out, "inflow_correction.json")
     stages = json.load(open(path))["stages"] if os.path.exists(path) and not first else []
     stages = [st for st in stages if st["stage_end"] < t1 - 1e-9] + [rec]
-    tmp = path + ".tmp"
-    with open(tmp, "w") as f:
-        json.dump({"stages": stages}, f, indent=2)
-    os.replace(tmp, os.path.join(out, "inflow_correction.json"))
+    files.write_json(path, {"stages": stages})
     print(json.dumps(rec))
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 5:
-        sys.exit(__doc__)
-    main(*sys.argv[1:])
+    ap = Parser(__doc__)
+    ap.add_argument("case", metavar="CASE_DIR")
+    ap.add_argument("out", metavar="OUT_DIR", help="its probes.csv (collect.py) and inflow_correction.json")
+    ap.add_argument("t0", metavar="T0", type=float, help="the stage's start (s)")
+    ap.add_argument("t1", metavar="T1", type=float, help="the stage's end (s)")
+    a = ap.parse()
+    main(a.case, a.out, a.t0, a.t1)

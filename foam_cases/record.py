@@ -1,5 +1,8 @@
 #!/usr/bin/python3
-"""run.json of a VOF run (docs/design.md, "run.json"): record.py OUT STATUS REASON RANKS START_WALL.
+"""run.json of a VOF run (docs/design.md, "run.json").
+
+    record.py OUT STATUS REASON RANKS START_WALL
+
 
 Read from the case and the logs foam_run keeps: cells (checkMesh), steps and CPU seconds
 (interFoam's log: the last ExecutionTime is one rank's CPU time), simulated time reached (the
@@ -10,6 +13,10 @@ import os
 import re
 import sys
 import time
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "scripts"))
+from weirlab import files  # noqa: E402
+from weirlab.cli import Parser  # noqa: E402
 
 
 def latest_time(case, log):
@@ -88,13 +95,16 @@ def main(out, status, reason, ranks, start_wall):
     to_steady = wall_seconds_to_steady(logs, rec.get("hydraulics"), rec["wall_seconds"])
     if to_steady is not None:
         rec["wall_seconds_to_steady"] = to_steady
-    tmp = os.path.join(out, "run.json.tmp")
-    with open(tmp, "w") as f:
-        json.dump(rec, f, indent=2)
-        f.write("\n")
-    os.replace(tmp, os.path.join(out, "run.json"))
+    files.write_json(os.path.join(out, "run.json"), rec, newline=True)
     print(json.dumps(rec))
 
 
 if __name__ == "__main__":
-    main(*sys.argv[1:6])
+    ap = Parser(__doc__)
+    ap.add_argument("out", metavar="OUT", help="the run directory foam_run writes (its scene.json, case/, logs/)")
+    ap.add_argument("status", metavar="STATUS", help="completed, diverged, stopped or failed")
+    ap.add_argument("reason", metavar="REASON", help="why it stopped (empty when it completed)")
+    ap.add_argument("ranks", metavar="RANKS", type=int, help="the MPI ranks it ran on")
+    ap.add_argument("start_wall", metavar="START_WALL", type=float, help="the wall clock at its start (s since the epoch)")
+    a = ap.parse()
+    main(a.out, a.status, a.reason, a.ranks, a.start_wall)

@@ -14,7 +14,10 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "scripts"))
 import geometry  # noqa: E402
+from weirlab import files  # noqa: E402
+from weirlab.cli import Parser  # noqa: E402
 
 HEADER = """/*--------------------------------*- C++ -*----------------------------------*\\
   weirlab: rendered from scene {scene} ({hash}) by foam_cases/render.py; do not edit
@@ -38,11 +41,7 @@ def write(case, rel, cls, text, scene):
     path = os.path.join(case, rel)
     os.makedirs(os.path.dirname(path), exist_ok=True)
     loc, obj = os.path.split(rel)
-    tmp = path + ".tmp"
-    with open(tmp, "w") as f:
-        f.write(HEADER.format(scene=scene["name"], hash=scene["hash"], cls=cls, loc=loc, obj=obj))
-        f.write(text)
-    os.replace(tmp, path)
+    files.write_text(path, HEADER.format(scene=scene["name"], hash=scene["hash"], cls=cls, loc=loc, obj=obj) + text)
 
 
 def fmt(v):
@@ -278,9 +277,7 @@ def render(scene, case, nprocs):
     thickness = foam["cell_size"]  # the slab's thickness; one cell, empty front and back
     geo_text, patches, planned_cells = geo(scene, thickness)
     os.makedirs(case, exist_ok=True)
-    with open(os.path.join(case, "section.geo.tmp"), "w") as f:
-        f.write(geo_text)
-    os.replace(os.path.join(case, "section.geo.tmp"), os.path.join(case, "section.geo"))
+    files.write_text(os.path.join(case, "section.geo"), geo_text)
 
     g = scene["gravity"]
     top = scene["domain"]["max"][1]
@@ -411,21 +408,21 @@ relaxationFactors { equations { ".*" 1; } }
     plan.update({"scene": scene["name"], "hash": scene["hash"], "thickness": thickness,
                  "rho_water": rho_w, "rho_air": rho_a, "q": scene.get("inflow", {}).get("q"),
                  "patches": patches, "cells_planned": planned_cells})
-    with open(os.path.join(case, "sampling.json.tmp"), "w") as f:
-        json.dump(plan, f)
-    os.replace(os.path.join(case, "sampling.json.tmp"), os.path.join(case, "sampling.json"))
+    files.write_json(os.path.join(case, "sampling.json"), plan, indent=None)
     return patches
 
 
 def main(argv):
-    if len(argv) < 3:
-        raise SystemExit("usage: render.py RESOLVED.json CASE_DIR [--np N]")
-    with open(argv[1]) as f:
+    ap = Parser(__doc__)
+    ap.add_argument("scene", metavar="RESOLVED.json", help="the resolved scene (build/bin/mps scene FILE)")
+    ap.add_argument("case", metavar="CASE_DIR")
+    ap.add_argument("--np", type=int, default=1, metavar="N", help="the ranks decomposeParDict divides the case for (default 1)")
+    a = ap.parse(argv)
+    with open(a.scene) as f:
         scene = json.load(f)
-    nprocs = int(argv[argv.index("--np") + 1]) if "--np" in argv else 1
-    patches = render(scene, argv[2], nprocs)
+    patches = render(scene, a.case, a.np)
     print(" ".join(patches))
 
 
 if __name__ == "__main__":
-    main(sys.argv)
+    main(sys.argv[1:])

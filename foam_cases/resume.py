@@ -15,6 +15,9 @@ import re
 import shutil
 import sys
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "scripts"))
+from weirlab.cli import Parser  # noqa: E402
+
 FIELDS = ("U", "p_rgh", "alpha.water")
 BANNER = "// ************************************************************************* //"
 
@@ -62,4 +65,6 @@ def main(case):
 
 
 if __name__ == "__main__":
-    main(sys.argv[1])
+    ap = Parser(__doc__)
+    ap.add_argument("case", metavar="CASE_DIR")
+    main(ap.parse().case)
