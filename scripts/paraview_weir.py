@@ -7,13 +7,10 @@ as a PNG. The time is the latest particle snapshot at which the VOF also wrote i
 Xvfb's -noreset: without it the server resets when pvpython's first X client closes, and the
 render window's connection then fails now and then ("bad X server connection").
 """
-import argparse
 import os
 import sys
 
-from paraview.simple import (Calculator, CreateLayout, CreateView, ColorBy, Delete, GetColorTransferFunction,
-                             GetDisplayProperties, GetScalarBar, GetSources, OpenFOAMReader, SaveScreenshot, Show,
-                             Text, Threshold, Xdmf3ReaderS)
+from weirlab.cli import Parser
 
 TOLERANCE = 0.01  # s, between a particle snapshot and a VOF time directory (compare's)
 
@@ -23,12 +20,16 @@ def fail(what):
     sys.exit(1)
 
 
-ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-ap.add_argument("run_dir", nargs="?", default="runs/weir")
-ap.add_argument("--out")
-ap.add_argument("--time", type=float)
-ap.add_argument("--size", type=int, nargs=2, default=[1600, 900], metavar=("W", "H"))
-a = ap.parse_args()
+ap = Parser(__doc__)
+ap.add_argument("run_dir", nargs="?", default="runs/weir", metavar="RUN_DIR", help="what scripts/weir writes (default runs/weir)")
+ap.add_argument("--out", metavar="PNG", help="default RUN_DIR/paraview_weir.png")
+ap.add_argument("--time", type=float, metavar="T", help="the particle snapshot nearest T (default: the latest both methods wrote)")
+ap.add_argument("--size", type=int, nargs=2, default=[1600, 900], metavar=("W", "H"), help="the picture's size in pixels")
+a = ap.parse()
+# after the command line, so that --help answers without ParaView
+from paraview.simple import (Calculator, CreateLayout, CreateView, ColorBy, Delete, GetColorTransferFunction,
+                             GetDisplayProperties, GetScalarBar, GetSources, OpenFOAMReader, SaveScreenshot, Show,
+                             Text, Threshold, Xdmf3ReaderS)  # noqa: E402
 xdmf = os.path.join(a.run_dir, "mps", "particles.xdmf")
 case = os.path.join(a.run_dir, "foam", "case")
 foam_file = os.path.join(case, "case.foam")

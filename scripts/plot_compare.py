@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Pictures and a report of a comparison (build/bin/compare's output directory).
 
-usage: plot_compare.py OUT_DIR
+    plot_compare.py OUT_DIR
+
 Reads OUT_DIR/metrics.json, surface.csv and sections.csv (written by compare) and writes
   OUT_DIR/surface.png    water surface of each method (time mean and one temporal std) with the
                          weir and the reference depths
@@ -11,11 +12,8 @@ Reads OUT_DIR/metrics.json, surface.csv and sections.csv (written by compare) an
   OUT_DIR/report.md      the scene, the runs (resolution, size, wall time, windows), the
                          hydraulics, the metrics table and the pictures
 """
-import csv
 import json
 import os
-import re
-import subprocess
 import sys
 
 import matplotlib
@@ -23,26 +21,15 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-HERE = os.path.dirname(os.path.abspath(__file__))
+from weirlab import files, readers  # noqa: E402
+from weirlab.cli import Parser  # noqa: E402
+
 COLOURS = {"mps": "C0", "foam": "C1"}
 
 
-def rows(path):
-    with open(path) as f:
-        return [{k: float(v) for k, v in r.items()} for r in csv.DictReader(f)]
-
-
 def save(fig, path):
-    fig.savefig(path + ".tmp.png", dpi=110)
-    os.replace(path + ".tmp.png", path)
+    files.save_figure(fig, path, dpi=110)
     plt.close(fig)
-
-
-def resolved_scene(path):
-    out = subprocess.run([os.path.join(HERE, "..", "build", "bin", "mps"), "scene", path], capture_output=True, text=True)
-    if out.returncode != 0:
-        sys.exit("plot_compare.py: %s" % out.stderr.strip())
-    return json.loads(out.stdout)
 
 
 def weir_outline(ax, ch):
@@ -53,7 +40,7 @@ def weir_outline(ax, ch):
 
 def plot_surface(out, scene, metrics):
     ch = scene["channel"]
-    s = rows(os.path.join(out, "surface.csv"))
+    s = readers.csv_rows(os.path.join(out, "surface.csv"))
     fig, ax = plt.subplots(figsize=(12, 4))
     weir_outline(ax, ch)
     for m, r in metrics["runs"].items():
@@ -78,7 +65,7 @@ def plot_surface(out, scene, metrics):
 
 def plot_sections(out, scene, metrics):
     ch = scene["channel"]
-    sec = rows(os.path.join(out, "sections.csv"))
+    sec = readers.csv_rows(os.path.join(out, "sections.csv"))
     xs = scene["sampling"]["sections"]
     fig, axes = plt.subplots(2, len(xs), figsize=(3 * len(xs), 7), squeeze=False)
     for k, x in enumerate(xs):
@@ -103,20 +90,6 @@ def plot_sections(out, scene, metrics):
     save(fig, os.path.join(out, "sections.png"))
 
 
-def foam_field(case, t, name):
-    """internalField of a volScalarField or volVectorField written in ASCII."""
-    path = os.path.join(case, t, name)
-    text = open(path).read()
-    m = re.search(r"internalField\s+nonuniform\s+List<(scalar|vector)>\s*(\d+)\s*\(", text)
-    if not m:
-        return None
-    body = text[m.end():]
-    n = int(m.group(2))
-    if m.group(1) == "scalar":
-        return [float(v) for v in body.split(None, n)[:n]]
-    return [tuple(float(c) for c in v.split()) for v in re.findall(r"\(([^()]*)\)", body)[:n]]
-
-
 def plot_snapshot(out, scene, metrics):
     """The particles compare picked (snapshot.h5) beside the VOF alpha.water at the same time."""
     runs, snap = metrics["runs"], metrics.get("snapshot")
@@ -129,13 +102,13 @@ def plot_snapshot(out, scene, metrics):
     centres = None
     for t0 in ("0", "constant"):
         if os.path.exists(os.path.join(case, t0, "C")):
-            centres = foam_field(case, t0, "C")
+            centres = readers.foam_internal_field(os.path.join(case, t0, "C"))
     if centres is None:
         return "no cell centres (%s/0/C: foam_run writes them with postProcess -func writeCellCentres)" % case
     with h5py.File(os.path.join(out, snap["file"]), "r") as f:
         g = f["particles"]
         x, y, speed, kind = (g[n][()] for n in ("x", "y", "speed", "kind"))
-    alpha = foam_field(case, snap["foam_time"], "alpha.water")
+    alpha = readers.foam_internal_field(os.path.join(case, snap["foam_time"], "alpha.water"))
     ch = scene["channel"]
     fig, axes = plt.subplots(2, 1, figsize=(12, 6.5), sharex=True)
     fluid = [i for i in range(len(x)) if kind[i] in (0, 3, 4)]
@@ -189,15 +162,12 @@ def report(out, scene, metrics, snapshot_note):
         lines += ["![snapshot](snapshot.png)", ""]
     elif snapshot_note:
         lines += ["(no snapshot picture: %s)" % snapshot_note, ""]
-    tmp = os.path.join(out, "report.md.tmp")
-    with open(tmp, "w") as f:
-        f.write("\n".join(lines) + "\n")
-    os.replace(tmp, os.path.join(out, "report.md"))
+    files.write_text(os.path.join(out, "report.md"), "\n".join(lines) + "\n")
 
 
 def main(out):
     metrics = json.load(open(os.path.join(out, "metrics.json")))
-    scene = resolved_scene(metrics["scene_file"])
+    scene = readers.resolve_scene(metrics["scene_file"])
     plot_surface(out, scene, metrics)
     plot_sections(out, scene, metrics)
     note = plot_snapshot(out, scene, metrics)
@@ -206,6 +176,9 @@ def main(out):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 2:
-        sys.exit(__doc__)
-    main(sys.argv[1])
+    ap = Parser(__doc__)
+    ap.add_argument("out", metavar="OUT_DIR", help="build/bin/compare's output directory")
+    try:
+        main(ap.parse().out)
+    except readers.InputError as e:
+        sys.exit(str(e))

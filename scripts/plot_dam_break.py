@@ -18,7 +18,6 @@ one figure); OUT defaults to the first RUN_DIR. --check exits 1 unless every bou
 (BOUNDS: the targets the toolkit states for the particle runs; the VOF run is the reference of
 the methods' comparison and is reported against the tables without a bound).
 """
-import argparse
 import json
 import math
 import os
@@ -29,6 +28,9 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from weirlab import files, readers  # noqa: E402
+from weirlab.cli import Parser  # noqa: E402
+
 FRONT_TABLE = "martin_moyce_1952_n2_2_a2.25in_front_table2.csv"
 HEIGHT_TABLE = "martin_moyce_1952_n2_2_a2.25in_height_table6.csv"
 FRONT_T_MAX = 3.0      # Table 2 to T = 3: the front before the tank's far wall matters
@@ -37,13 +39,6 @@ COLLAPSE_TAU_MAX = 2.0  # the collapse; after it the residual layer of a 2D mode
 # against each other over the tables' whole time ranges.
 BOUNDS = {"surge_front_rms": 0.10, "collapse_height_rms": 0.03,
           "height_difference_rms_vs_vof": 0.03, "front_relative_difference_rms_vs_vof": 0.05}
-
-
-def read_table(path):
-    rows = [r for r in open(path) if r.strip() and not r.startswith("#")]
-    header = rows[0].strip().split(",")
-    data = [list(map(float, r.split(","))) for r in rows[1:]]
-    return {h: [d[k] for d in data] for k, h in enumerate(header)}
 
 
 def interp(xs, ys, x):
@@ -66,15 +61,13 @@ def deviation(t_sim, y_sim, t_ref, y_ref, t_max):
 
 
 def load_run(run_dir):
-    scene = json.load(open(os.path.join(run_dir, "scene.json")))
     run = json.load(open(os.path.join(run_dir, "run.json")))
-    # an mps run keeps the scene as given, a foam run the resolved scene (mps scene FILE)
-    block = scene["fluid_blocks"][0] if "fluid_blocks" in scene else scene["geometry"]["fluid"][0]
+    scene = readers.run_scene(run_dir, "--method", run["method"])
+    block = scene["fluid_blocks"][0]
     a = block["max"][0] - block["min"][0]
     g = math.hypot(*scene["gravity"])
-    p = read_table(os.path.join(run_dir, "probes.csv"))
-    scheme = (scene.get("mps", {}).get("pressure") or {}).get("scheme", "weakly_compressible")
-    name = {"mps": {"weakly_compressible": "WC-MPS", "semi_implicit": "semi-implicit MPS"}[scheme],
+    p = readers.csv_columns(os.path.join(run_dir, "probes.csv"))
+    name = {"mps": {"weakly_compressible": "WC-MPS", "semi_implicit": "semi-implicit MPS"}.get(run.get("pressure_scheme")),
             "foam": "interFoam VOF"}[run["method"]]
     return {"dir": run_dir, "method": run["method"], "name": name, "a": a, "resolution": run["resolution"],
             "a_over_h": a / run["resolution"], "size": run.get("particles", run.get("cells")),
@@ -121,19 +114,18 @@ def plot(runs, front, height, png):
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig(png + ".tmp.png", dpi=100)
-    os.replace(png + ".tmp.png", png)
+    files.save_figure(fig, png, dpi=100)
 
 
 def main(argv):
-    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap = Parser(__doc__)
     ap.add_argument("runs", nargs="+", metavar="RUN_DIR")
     ap.add_argument("--reference", required=True, metavar="REFERENCE_DIR", help="the directory of Martin & Moyce's tables")
     ap.add_argument("--out", metavar="DIR", help="where metrics.json and the figure go (default: the first RUN_DIR)")
     ap.add_argument("--check", action="store_true", help="exit 1 unless every bound holds")
-    args = ap.parse_args(argv)
-    front = read_table(os.path.join(args.reference, FRONT_TABLE))
-    height = read_table(os.path.join(args.reference, HEIGHT_TABLE))
+    args = ap.parse(argv)
+    front = readers.csv_columns(os.path.join(args.reference, FRONT_TABLE))
+    height = readers.csv_columns(os.path.join(args.reference, HEIGHT_TABLE))
     runs = [load_run(d) for d in args.runs]
     vofs = [r for r in runs if r["method"] == "foam"]
     if len(vofs) > 1:
@@ -152,9 +144,7 @@ def main(argv):
             checks += [(label(r), "height_difference_rms_vs_vof", m["against_vof"]["height_difference"]["rms"], True),
                        (label(r), "front_relative_difference_rms_vs_vof", m["against_vof"]["front_relative_difference"]["rms"], True)]
         metrics["runs"].append(m)
-    tmp = os.path.join(out, "metrics.json.tmp")
-    json.dump(metrics, open(tmp, "w"), indent=2)
-    os.replace(tmp, os.path.join(out, "metrics.json"))
+    files.write_json(os.path.join(out, "metrics.json"), metrics)
     png = os.path.join(out, "dam_break_vs_martin_moyce.png")
     plot(runs, front, height, png)
 
@@ -175,4 +165,7 @@ def main(argv):
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))
+    try:
+        sys.exit(main(sys.argv[1:]))
+    except readers.InputError as e:
+        sys.exit(str(e))

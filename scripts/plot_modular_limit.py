@@ -20,13 +20,14 @@ each method's rise above its own free flow with the paper's point), OUT the firs
 default, and prints the table. `scripts/campaign report` calls report() for a campaign with a
 `modular_limit` block.
 """
-import argparse
-import csv
 import glob
 import json
 import math
 import os
 import sys
+
+from weirlab import files, readers
+from weirlab.cli import Parser
 
 RISE_LEVEL = 0.001  # m: the modular limit's rise (Hager & Schwalt 1994)
 
@@ -36,8 +37,7 @@ def window_std(run_dir, window):
     path = os.path.join(run_dir, "probes.csv")
     if not os.path.exists(path):
         return None
-    with open(path) as f:
-        rows = [r for r in csv.DictReader(line for line in f if not line.startswith("#"))]
+    rows = readers.csv_dicts(path)
     d = [float(r["upstream_depth"]) for r in rows
          if r.get("upstream_depth") not in (None, "", "nan") and window[0] <= float(r["t"]) <= window[1]]
     d = [v for v in d if not math.isnan(v)]
@@ -188,22 +188,15 @@ def plot(results, reference, tolerances, png):
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize=7)
     fig.tight_layout()
-    fig.savefig(png + ".tmp.png", dpi=100)
-    os.replace(png + ".tmp.png", png)
-
-
-def write_atomically(path, text):
-    with open(path + ".tmp", "w") as f:
-        f.write(text)
-    os.replace(path + ".tmp", path)
+    files.save_figure(fig, png, dpi=100)
 
 
 def report(dirs, out, reference=None, tolerances=None):
     """Evaluate every curve of the DIRs, write OUT/modular_limit.{md,json,png}; the results."""
     results = {k: evaluate(c, reference, tolerances) for k, c in curves(dirs).items()}
     text = markdown(results, reference, tolerances)
-    write_atomically(os.path.join(out, "modular_limit.md"), text)
-    write_atomically(os.path.join(out, "modular_limit.json"),
+    files.write_text(os.path.join(out, "modular_limit.md"), text)
+    files.write_text(os.path.join(out, "modular_limit.json"),
                      json.dumps({"%s %g" % k: r for k, r in sorted(results.items())}, indent=1) + "\n")
     if results:
         plot(results, reference, tolerances, os.path.join(out, "modular_limit.png"))
@@ -213,11 +206,11 @@ def report(dirs, out, reference=None, tolerances=None):
 
 
 def main(argv):
-    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap = Parser(__doc__)
     ap.add_argument("dirs", nargs="+", metavar="DIR", help="campaign output directories")
     ap.add_argument("--reference", metavar="REF.json", help="the weir's reference file (the paper's pair)")
     ap.add_argument("--out", metavar="DIR", help="where the report goes (default: the first DIR)")
-    args = ap.parse_args(argv)
+    args = ap.parse(argv)
     reference = json.load(open(args.reference)) if args.reference else None
     tolerances = None
     for d in args.dirs:

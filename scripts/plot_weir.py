@@ -1,11 +1,13 @@
 #!/usr/bin/python3
-"""Weir runs: water-surface profile and the u(y), p(y) sections, averaged over the last 5 s.
+"""Weir runs: water-surface profile and the u(y), p(y) sections, averaged over the steady window.
 
-usage: plot_weir.py RUN_DIR [RUN_DIR...] [--reference REF.json] [--out PNG]
+    plot_weir.py RUN_DIR [RUN_DIR...] [--reference REF.json] [--out PNG]
+
 Each RUN_DIR is a particle run (mps run) or a VOF run (scripts/foam_run); both write
 scene.json, probes.csv, surface.csv and sections.csv (docs/outputs.md). Several runs of the same
-scene are drawn on the same axes. Every curve is the time average over the last 5 s of its run
-(weir_report.py's window), the surface with a band of one temporal standard deviation. Pressure
+scene are drawn on the same axes. Every curve is the time average over the last steady window of
+its run (the resolved scene's steady_state.window, 5 s; weir_report.py's window), the surface with
+a band of one temporal standard deviation. Pressure
 is drawn against the hydrostatic rho g (eta - y) of the averaged local surface; a section's
 profile is drawn where its averaged fluid fraction is at least 0.5. Writes PNG (default
 RUN_DIR/weir_profile.png) and, beside it, the upstream depth against time.
@@ -20,53 +22,44 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from weir_report import WINDOW, hydraulics, reference_depth, resolved_scene, rows  # noqa: E402
+from weir_report import hydraulics, reference_depth  # noqa: E402
+from weirlab import files, readers  # noqa: E402
+from weirlab.cli import Parser  # noqa: E402
 
 
-def averaged(run_dir):
-    """Time averages over the run's last WINDOW seconds of the surface and the sections."""
-    surface = rows(os.path.join(run_dir, "surface.csv"))
+def averaged(run_dir, window):
+    """Time averages over the run's last `window` seconds of the surface and the sections."""
+    surface = readers.csv_rows(os.path.join(run_dir, "surface.csv"))
     t_end = max(r["t"] for r in surface)
     acc = defaultdict(list)
     for r in surface:
-        if r["t"] >= t_end - WINDOW - 1e-9 and not math.isnan(r["eta"]):
+        if r["t"] >= t_end - window - 1e-9 and not math.isnan(r["eta"]):
             acc[round(r["x"], 6)].append(r["eta"])
     xs = sorted(acc)
     eta = [sum(acc[x]) / len(acc[x]) for x in xs]
     std = [math.sqrt(sum((v - m) ** 2 for v in acc[x]) / len(acc[x])) for x, m in zip(xs, eta)]
     sec = defaultdict(lambda: defaultdict(list))
-    for r in rows(os.path.join(run_dir, "sections.csv")):
-        if r["t"] >= t_end - WINDOW - 1e-9:
+    for r in readers.csv_rows(os.path.join(run_dir, "sections.csv")):
+        if r["t"] >= t_end - window - 1e-9:
             sec[round(r["x"], 6)][round(r["y"], 6)].append((r["alpha"], r["u"], r["p"]))
     sections = {}
     for x, col in sec.items():
         ys = sorted(col)
         mean = [tuple(sum(v[k] for v in col[y]) / len(col[y]) for k in range(3)) for y in ys]
         sections[x] = [(y, a, u, p) for y, (a, u, p) in zip(ys, mean) if a >= 0.5]
-    return xs, eta, std, sections, (max(0.0, t_end - WINDOW), t_end)
-
-
-def save(fig, png):
-    fig.savefig(png + ".tmp.png", dpi=110)
-    os.replace(png + ".tmp.png", png)
+    return xs, eta, std, sections, (max(0.0, t_end - window), t_end)
 
 
 def main(argv):
-    ref, out, dirs = None, None, []
-    it = iter(argv)
-    for a in it:
-        if a == "--reference":
-            import json
-            ref = json.load(open(next(it)))
-        elif a == "--out":
-            out = next(it)
-        else:
-            dirs.append(a)
-    if not dirs:
-        sys.exit(__doc__)
-    out = out or os.path.join(dirs[0], "weir_profile.png")
-    scene = resolved_scene(dirs[0])
+    ap = Parser(__doc__)
+    ap.add_argument("dirs", nargs="+", metavar="RUN_DIR", help="particle or VOF run directories of one scene")
+    ap.add_argument("--reference", metavar="REF.json", help="the paper's depths (scenes/reference/weir_xiao_jin_2016.json)")
+    ap.add_argument("--out", metavar="PNG", help="the profile figure (default RUN_DIR/weir_profile.png)")
+    a = ap.parse(argv)
+    ref, dirs = readers.read_json(a.reference) if a.reference else None, a.dirs
+    out = a.out or os.path.join(dirs[0], "weir_profile.png")
+    scene = readers.run_scene(dirs[0])
+    window = readers.steady_window(scene, os.path.join(dirs[0], "scene.json"))[0]
     ch = scene["channel"]
     rho, g = scene["fluid"]["density"], -scene["gravity"][1]
     xs_sec = scene["sampling"]["sections"]
@@ -83,12 +76,12 @@ def main(argv):
     titles = []
     for n, d in enumerate(dirs):
         h = hydraulics(d)
-        xs, eta, std, sections, window = averaged(d)
+        xs, eta, std, sections, span = averaged(d, window)
         label = "%s %g m (%d %s)" % (h["method"], h["resolution"], h["size"], h["size_kind"])
         colour = "C%d" % n
         ax.plot(xs, eta, "-", color=colour, label="%s: upstream %.4f m, downstream %.4f m" % (label, h["upstream_depth"], h["downstream_depth"]))
         ax.fill_between(xs, [e - s for e, s in zip(eta, std)], [e + s for e, s in zip(eta, std)], color=colour, alpha=0.25, lw=0)
-        titles.append("%s %.0f-%.0f s" % (h["method"], *window))
+        titles.append("%s %.0f-%.0f s" % (h["method"], *span))
 
         def eta_at(x):  # linear between stations (a section need not sit on one)
             for (xa, ea), (xb, eb) in zip(zip(xs, eta), zip(xs[1:], eta[1:])):
@@ -119,11 +112,11 @@ def main(argv):
         axes_p[k].grid(alpha=0.3)
     axes_p[0].legend(fontsize=6)
     fig.tight_layout()
-    save(fig, out)
+    files.save_figure(fig, out, dpi=110)
 
     fig, ax = plt.subplots(figsize=(7, 3))
     for n, d in enumerate(dirs):
-        p = rows(os.path.join(d, "probes.csv"))
+        p = readers.csv_rows(os.path.join(d, "probes.csv"))
         ax.plot([r["t"] for r in p], [r["upstream_depth"] for r in p], "-", color="C%d" % n, lw=0.8, label=d)
     if c and "upstream_depth_m" in c:
         ax.axhline(c["upstream_depth_m"], color="k", ls=":", lw=1, label="Xiao & Jin (2016)")
@@ -132,9 +125,12 @@ def main(argv):
     ax.legend(fontsize=7)
     fig.tight_layout()
     png2 = os.path.join(os.path.dirname(out) or ".", os.path.splitext(os.path.basename(out))[0] + "_upstream_depth.png")
-    save(fig, png2)
+    files.save_figure(fig, png2, dpi=110)
     print("plots:", out, png2)
 
 
 if __name__ == "__main__":
-    main(sys.argv[1:])
+    try:
+        main(sys.argv[1:])
+    except readers.InputError as e:
+        sys.exit(str(e))

@@ -8,11 +8,12 @@ resubmitted by hand; DIR/slurm/jobs.json records which job and task each run was
 `status` can ask the scheduler about it and a second `submit` leaves queued and running runs
 alone.
 """
-import json
 import os
 import shlex
 import subprocess
 import sys
+
+from weirlab import files, readers
 
 # Memory a run asks for: mps scene's estimate of the run's arrays (particles and neighbour lists,
 # or cells) and a fixed part for the program and its libraries, rounded up to 100 MB.
@@ -67,10 +68,7 @@ def sbatch(script, dependency=None):
 
 
 def read_jobs(out):
-    try:
-        return json.load(open(os.path.join(out, "slurm", "jobs.json")))
-    except (OSError, json.JSONDecodeError):
-        return {}
+    return readers.json_or_none(os.path.join(out, "slurm", "jobs.json")) or {}
 
 
 def queue_states(jobs):
@@ -122,9 +120,7 @@ def submit(campaign, out, pending, options, campaign_cmd, resolve_scene):
             continue
         memory = max(memory_mb(r, resolve_scene(r)) for r in runs)
         path = os.path.join(out, "slurm", method + ".sbatch")
-        with open(path + ".tmp", "w") as f:
-            f.write(batch_script(campaign["file"], out, method, runs, memory, options, campaign_cmd))
-        os.replace(path + ".tmp", path)
+        files.write_text(path, batch_script(campaign["file"], out, method, runs, memory, options, campaign_cmd))
         lines.append("sbatch --parsable %s" % path)
         if not options.get("dry_run"):
             job = sbatch(path)
@@ -132,15 +128,11 @@ def submit(campaign, out, pending, options, campaign_cmd, resolve_scene):
             for k, r in enumerate(runs):
                 jobs[r["id"]] = "%s_%d" % (job, k)
     path = os.path.join(out, "slurm", "report.sbatch")
-    with open(path + ".tmp", "w") as f:
-        f.write(report_script(out, options, campaign_cmd))
-    os.replace(path + ".tmp", path)
+    files.write_text(path, report_script(out, options, campaign_cmd))
     lines.append("sbatch --parsable --dependency=afterany:%s %s" % (":".join(arrays or ["JOBS"]), path))
     if not options.get("dry_run"):
         jobs["report"] = sbatch(path, arrays)
-        with open(os.path.join(out, "slurm", "jobs.json.tmp"), "w") as f:
-            json.dump(jobs, f, indent=1)
-        os.replace(os.path.join(out, "slurm", "jobs.json.tmp"), os.path.join(out, "slurm", "jobs.json"))
+        files.write_json(os.path.join(out, "slurm", "jobs.json"), jobs, indent=1)
     return lines, todo
 
 

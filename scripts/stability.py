@@ -19,28 +19,22 @@ cases), read from what the run wrote:
   peak_pressure_10ms  the largest mean over 10 ms (PEAK_WINDOW) at those probes: what a pressure
                   sensor with that response time reads; a single sample of an impact in either
                   particle scheme swings by 50-100% from one probe interval to the next
+The scene's values (gravity, density, free_surface_beta, settling, max_courant) are those of the
+run's scene resolved by `mps scene` (every default filled in).
 """
-import csv
 import glob
-import json
 import math
 import os
 import re
 
+from weirlab import readers
+
 PEAK_WINDOW = 0.01  # s, peak_pressure_10ms
-
-
-def _json(path):
-    try:
-        return json.load(open(path))
-    except (OSError, ValueError):
-        return None
 
 
 def _probes(d):
     try:
-        with open(os.path.join(d, "probes.csv")) as f:
-            return list(csv.DictReader(f))
+        return readers.csv_dicts(os.path.join(d, "probes.csv"))
     except OSError:
         return []
 
@@ -68,12 +62,13 @@ def _mps(d, r, still_water_level):
     out = {"scheme": r.get("pressure_scheme", "weakly_compressible")}
     ts = r.get("time_step", {})
     out["dt_min"] = ts.get("min")
-    scene = _json(os.path.join(d, "scene.json")) or {}
+    scene = readers.run_scene(d, "--method", "mps")
     n0 = r.get("n0")
-    beta = scene.get("mps", {}).get("free_surface_beta", 0.97)
-    g = math.hypot(*scene.get("gravity", [0.0, -9.81]))
-    rho = scene.get("fluid", {}).get("density", 1000.0)
-    at_rest = scene.get("settling", {}).get("until", 0.0) + 0.4 if still_water_level else None
+    beta = scene["mps"]["free_surface_beta"]
+    g = math.hypot(*scene["gravity"])
+    rho = scene["fluid"]["density"]
+    # no settling: at rest from 0.4 s
+    at_rest = (scene["settling"]["until"] if "settling" in scene else 0.0) + 0.4 if still_water_level else None
     speed, rest, last = None, None, None
     for t, s in _snapshots(d):
         fluid = s["kind"] == 0
@@ -123,24 +118,8 @@ def _mps(d, r, still_water_level):
     return out
 
 
-def _foam_field(path, vector):
-    """The internalField of an ASCII OpenFOAM field file: a list of floats or of 3-tuples."""
-    text = open(path).read()
-    m = re.search(r"internalField\s+nonuniform\s+List<\w+>\s*(\d+)\s*\(", text)
-    if not m:
-        m = re.search(r"internalField\s+uniform\s+(\(?[^;]*\)?);", text)
-        return None if not m else m.group(1)
-    n = int(m.group(1))
-    body = text[m.end():]
-    if vector:
-        vals = re.findall(r"\(([^()]*)\)", body[: body.find(")\n;") + 1])[:n]
-        return [tuple(float(x) for x in v.split()) for v in vals]
-    return [float(x) for x in body[: body.find(")")].split()[:n]]
-
-
 def _foam(d, r):
-    scene = _json(os.path.join(d, "scene.json")) or {}
-    co = scene.get("foam", {}).get("max_courant", 0.5)
+    co = readers.run_scene(d)["foam"]["max_courant"]
     out = {"scheme": "vof maxCo %g" % co}
     hyd = r.get("hydraulics")
     if hyd and _finite(hyd.get("q_in")) and hyd["q_in"] > 0:
@@ -153,8 +132,8 @@ def _foam(d, r):
             pass
     times = [t for t in sorted(times) if os.path.exists(os.path.join(t[1], "U")) and os.path.exists(os.path.join(t[1], "alpha.water"))]
     if times and times[-1][0] > 0:
-        U = _foam_field(os.path.join(times[-1][1], "U"), True)
-        a = _foam_field(os.path.join(times[-1][1], "alpha.water"), False)
+        U = readers.foam_internal_field(os.path.join(times[-1][1], "U"))
+        a = readers.foam_internal_field(os.path.join(times[-1][1], "alpha.water"))
         if isinstance(U, list) and isinstance(a, list) and len(U) == len(a):
             wet = [math.sqrt(u[0] ** 2 + u[1] ** 2) for u, al in zip(U, a) if al > 0.5]
             out["max_speed"] = max(wet) if wet else None

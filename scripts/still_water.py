@@ -13,28 +13,29 @@ semi-implicit scheme as its checks run it: the pressure block and free_surface_b
 tests/test_support.hpp), into OUT_DIR, and prints each probe's time mean from T (default 1.0 s,
 0.4 s after the settling drag stops) and its deviation from both levels.
 """
-import argparse
-import csv
 import json
 import os
 import subprocess
 import sys
 
+from weirlab import files, readers
+from weirlab.cli import Parser
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
 def main(argv):
-    ap = argparse.ArgumentParser(description=__doc__.strip().splitlines()[0])
-    ap.add_argument("out")
+    ap = Parser(__doc__)
+    ap.add_argument("out", metavar="OUT_DIR")
     ap.add_argument("--scheme", choices=("wc", "semi_implicit"), default="wc")
     ap.add_argument("--resolution", type=float)
     ap.add_argument("--block-top", type=float)
     ap.add_argument("--sound-speed", type=float)
     ap.add_argument("--from", dest="t0", type=float, default=1.0)
     ap.add_argument("--mps", default=os.path.join(ROOT, "build", "bin", "mps"))
-    a = ap.parse_args(argv[1:])
+    a = ap.parse(argv[1:])
     if a.sound_speed and a.scheme == "semi_implicit":
-        ap.error("--sound-speed: the semi-implicit scheme has no equation of state (use --scheme wc)")
+        ap.fail("--sound-speed", "the semi-implicit scheme has no equation of state (use --scheme wc)")
 
     scene = json.load(open(os.path.join(ROOT, "scenes", "hydrostatic.json")))
     mps = scene["mps"]
@@ -50,7 +51,7 @@ def main(argv):
         scene["geometry"]["fluid"][0]["max"][1] = a.block_top
     os.makedirs(a.out, exist_ok=True)
     scene_file = os.path.join(a.out, "scene.input.json")
-    json.dump(scene, open(scene_file, "w"), indent=1)
+    files.write_json(scene_file, scene, indent=1)
     run = subprocess.run([a.mps, "run", scene_file, "--out", os.path.join(a.out, "run"), "--threads", "1"],
                          env=dict(os.environ, OMP_NUM_THREADS="1"))
     if run.returncode != 0:
@@ -61,7 +62,7 @@ def main(argv):
     block_top = scene["geometry"]["fluid"][0]["max"][1]
     fill_top = record["fluid_blocks"][0]["filled_top"]
     rho_g = scene["fluid"]["density"] * 9.81
-    rows = [r for r in csv.DictReader(open(os.path.join(a.out, "run", "probes.csv"))) if float(r["t"]) >= a.t0]
+    rows = [r for r in readers.csv_dicts(os.path.join(a.out, "run", "probes.csv")) if float(r["t"]) >= a.t0]
     if not rows:
         print("error: %s/run/probes.csv: no rows from t = %g s" % (a.out, a.t0), file=sys.stderr)
         return 1

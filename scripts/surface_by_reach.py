@@ -5,10 +5,12 @@ the campaign's comparisons wrote (DIR/runs/ID/compare/surface.csv, columns eta_<
 
     /usr/bin/python3 scripts/surface_by_reach.py CAMPAIGN_DIR [--split X]
 """
-import csv
 import math
 import os
 import sys
+
+from weirlab import readers
+from weirlab.cli import Parser
 
 
 def rmse(rows, col):
@@ -17,12 +19,11 @@ def rmse(rows, col):
 
 
 def main(argv):
-    if len(argv) < 2:
-        print(__doc__.strip(), file=sys.stderr)
-        return 1
-    out, split = argv[1], 0.2
-    if "--split" in argv:
-        split = float(argv[argv.index("--split") + 1])
+    ap = Parser(__doc__)
+    ap.add_argument("out", metavar="CAMPAIGN_DIR", help="a campaign output directory with a truth run")
+    ap.add_argument("--split", type=float, default=0.2, metavar="X", help="the station that splits the reaches (m, default 0.2)")
+    a = ap.parse(argv[1:])
+    out, split = a.out, a.split
     runs = os.path.join(out, "runs")
     print("| run | stations x <= %g m | x > %g m | all |" % (split, split))
     print("|---|---|---|---|")
@@ -30,7 +31,7 @@ def main(argv):
         p = os.path.join(runs, rid, "compare", "surface.csv")
         if not os.path.exists(p):
             continue
-        rows = list(csv.DictReader(open(p)))
+        rows = readers.csv_dicts(p)
         if not rows or "eta_truth" not in rows[0]:
             continue
         col = next(c for c in rows[0] if c.startswith("eta_") and not c.endswith("_std") and c != "eta_truth")

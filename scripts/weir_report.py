@@ -1,11 +1,11 @@
 #!/usr/bin/python3
 """The hydraulics of weir runs, particle or VOF, from the files both methods write.
 
-usage: weir_report.py RUN_DIR... [--reference REF.json] [--json]
+    weir_report.py RUN_DIR... [--reference REF.json] [--json]
 
 One definition for both methods: every figure is a time average over the averaging window, the
-last 5 s of the run (the steady-state criterion's window), from RUN_DIR/probes.csv and
-surface.csv (docs/outputs.md; mps run and foam_cases/collect.py write them).
+last window of the steady-state criterion (the resolved scene's steady_state.window, 5 s), from
+RUN_DIR/probes.csv and surface.csv (docs/outputs.md; mps run and foam_cases/collect.py write them).
   upstream depth      mean (and range) of probes.csv upstream_depth, the depth at the scene's
                       upstream station (0.5 crossing of the fluid fraction, minus the bed);
   q_in, q_out         water delivered at the inflow and leaving at the outflow per unit breadth:
@@ -20,32 +20,15 @@ surface.csv (docs/outputs.md; mps run and foam_cases/collect.py write them).
   y/h                 submergence, y tailwater head and h upstream head over the crest.
 Prints a Markdown table (or JSON lines with --json); the reference adds the paper's depths.
 """
-import csv
 import json
 import math
 import os
-import subprocess
 import sys
 
-WINDOW = 5.0  # s, the steady-state criterion's window
+from weirlab import readers
+from weirlab.cli import Parser
+
 REACH = 0.2  # m, the downstream reach mean's length
-HERE = os.path.dirname(os.path.abspath(__file__))
-
-
-def rows(path):
-    with open(path) as f:
-        return [{k: float(v) for k, v in r.items()} for r in csv.DictReader(f)]
-
-
-def resolved_scene(run_dir):
-    scene = json.load(open(os.path.join(run_dir, "scene.json")))
-    if "channel" in scene and "x_in" in scene["channel"]:
-        return scene  # a VOF run keeps the resolved scene
-    out = subprocess.run([os.path.join(HERE, "..", "build", "bin", "mps"), "scene", os.path.join(run_dir, "scene.json")],
-                         capture_output=True, text=True)
-    if out.returncode != 0:
-        sys.exit("weir_report.py: %s/scene.json: %s" % (run_dir, out.stderr.strip()))
-    return json.loads(out.stdout)
 
 
 def bed(ch, x):
@@ -71,12 +54,13 @@ def mean_std(vals):
 
 
 def hydraulics(run_dir):
-    scene = resolved_scene(run_dir)
+    scene = readers.run_scene(run_dir)
+    window = readers.steady_window(scene, os.path.join(run_dir, "scene.json"))[0]
     run = json.load(open(os.path.join(run_dir, "run.json")))
     ch = scene["channel"]
-    probes = rows(os.path.join(run_dir, "probes.csv"))
+    probes = readers.csv_rows(os.path.join(run_dir, "probes.csv"))
     t_end = probes[-1]["t"]
-    t0 = max(0.0, t_end - WINDOW)
+    t0 = max(0.0, t_end - window)
     win = [p for p in probes if p["t"] >= t0 - 1e-9]
     h, h_std = mean_std([p["upstream_depth"] for p in win])
     q = scene["inflow"]["discharge"] / ch["breadth"]
@@ -85,7 +69,7 @@ def hydraulics(run_dir):
         q_in, q_out = slope(ts, [p["volume_in"] for p in win]), slope(ts, [p["volume_out"] for p in win])
     else:
         q_in, q_out = mean_std([p["q_in"] for p in win])[0], mean_std([p["q_out"] for p in win])[0]
-    surface = rows(os.path.join(run_dir, "surface.csv"))
+    surface = readers.csv_rows(os.path.join(run_dir, "surface.csv"))
     x_last = max(r["x"] for r in surface)
     tail = [r["eta"] for r in surface if r["x"] == x_last and r["t"] >= t0 - 1e-9]
     eta_d, eta_d_std = mean_std(tail)
@@ -130,24 +114,19 @@ def reference_depth(ref, r):
 
 
 def main(argv):
-    ref, as_json, dirs = None, False, []
-    it = iter(argv)
-    for a in it:
-        if a == "--reference":
-            ref = json.load(open(next(it)))
-        elif a == "--json":
-            as_json = True
-        else:
-            dirs.append(a)
-    if not dirs:
-        sys.exit(__doc__)
+    ap = Parser(__doc__)
+    ap.add_argument("dirs", nargs="+", metavar="RUN_DIR", help="particle (mps run) or VOF (scripts/foam_run) run directories")
+    ap.add_argument("--reference", metavar="REF.json", help="the paper's depths (scenes/reference/weir_xiao_jin_2016.json)")
+    ap.add_argument("--json", action="store_true", help="JSON lines instead of the table")
+    a = ap.parse(argv)
+    ref, as_json, dirs = readers.read_json(a.reference) if a.reference else None, a.json, a.dirs
     if not as_json:
         print("| scene | method | DL or cell (m) | size | threads/ranks | wall s per sim s | upstream depth (m) (paper) | std, range (m) | steady from | q_in - q | q_out - q | downstream depth (m) (paper/target) | reach mean (m) | y/h |")
         print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for d in dirs:
         try:
             r = hydraulics(d)
-        except (OSError, KeyError, ValueError, IndexError) as e:
+        except (readers.InputError, OSError, KeyError, ValueError, IndexError) as e:
             print("| %s | (incomplete: %s) |" % (d, e))
             continue
         c = reference_depth(ref, r)
@@ -166,4 +145,7 @@ def main(argv):
 
 
 if __name__ == "__main__":
-    main(sys.argv[1:])
+    try:
+        main(sys.argv[1:])
+    except readers.InputError as e:
+        sys.exit(str(e))

@@ -65,6 +65,10 @@ add_test(NAME collect_surface COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DI
 add_test(NAME record_wall_to_steady COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_record.py ${CMAKE_SOURCE_DIR})
 add_test(NAME modular_limit_crossing COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_modular_limit.py ${CMAKE_SOURCE_DIR})
 add_test(NAME equal_error_costs COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_equal_error.py ${CMAKE_SOURCE_DIR})
+# The scripts' shared package (scripts/weirlab): the atomic write cut off mid-write, the readers, foam_run's steps.
+add_test(NAME weirlab_package COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_weirlab.py ${CMAKE_SOURCE_DIR} $<TARGET_FILE:mps_cli>)
+# Every Python tool and foam_run answer --help with exit code 0; a malformed command line is an error line.
+add_test(NAME tools_help COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/help_test.sh ${CMAKE_SOURCE_DIR})
 # The still tank follows the water its start lattice holds (scripts/still_water.py, a lowered block).
 add_test(NAME still_water_level COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_still_water.py ${CMAKE_SOURCE_DIR} $<TARGET_FILE:mps_cli>)
 set_tests_properties(still_water_level PROPERTIES TIMEOUT 300 ENVIRONMENT OMP_NUM_THREADS=1)
