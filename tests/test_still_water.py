@@ -46,8 +46,8 @@ class StillWaterLevel(unittest.TestCase):
         with tempfile.TemporaryDirectory() as d:
             r = subprocess.run(["/usr/bin/python3", SCRIPT, d, "--scheme", "semi_implicit", "--sound-speed", "45", "--mps", MPS],
                                capture_output=True, text=True)
-            self.assertEqual(r.returncode, 2)
-            self.assertIn("--sound-speed", r.stderr)
+            self.assertEqual(r.returncode, 1)  # bad input (docs/design.md, "Errors")
+            self.assertRegex(r.stderr, r"error: \(command line\): --sound-speed: ")
 
 
 if __name__ == "__main__":
