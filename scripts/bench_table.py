@@ -6,9 +6,12 @@ usage: scripts/bench_table.py [FILE ...]
 Prints one throughput table (a row per bench) and, for every bench, its phase table: the
 wall seconds and share of each phase of the step and of the run loop (mps/phase_times.hpp).
 """
-import argparse
 import json
+import os
 import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from weirlab.cli import Parser  # noqa: E402
 
 
 def rows(lines):
@@ -43,9 +46,9 @@ def phase_table(benches):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap = Parser(__doc__)
     ap.add_argument("files", nargs="*", help="files of `mps bench` JSON lines (default: stdin)")
-    args = ap.parse_args()
+    args = ap.parse()
     lines = []
     if args.files:
         for f in args.files:

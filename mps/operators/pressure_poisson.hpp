@@ -117,7 +117,13 @@ class PressurePoisson {
   }
 
   /// The preconditioner: the diagonal (false) or an incomplete factorisation (true).
-  void use_incomplete_factorisation(bool on) { incomplete_factorisation_ = on; }
+  void use_incomplete_factorisation(bool on) {
+    incomplete_factorisation_ = on;
+    // the cheapest of the settings measured on the weir (docs/performance.md): entries below
+    // 1e-2 of their row dropped, no more fill than the matrix has
+    bicgstab_ilu_.preconditioner().setDroptol(1e-2);
+    bicgstab_ilu_.preconditioner().setFillfactor(1);
+  }
 
  private:
   using Matrix = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
