@@ -36,7 +36,7 @@ const char* usage =
     "  mps run --restart DIR [--threads N] [--end-time T]\n"
     "  mps bench [--particles N] [--threads T] [--steps S] [--scene FILE]\n"
     "  mps bench --scene CHANNEL_SCENE [--resolution DL] [--from T] [--span S] [--threads T]\n"
-    "      a channel scene from its state at T s (default 3; made once in build/bench/), 3 blocks of S s (default 0.05)\n"
+    "      a channel scene from its state at T s (default 1; made once in build/bench/), 3 blocks of S s (default 0.02)\n"
     "  mps scene SCENE [--resolution DL] [--end-time T] [--cell-size H] [--method mps|foam]\n"
     "      validates SCENE and prints it resolved (defaults, derived geometry, size estimate) as JSON;\n"
     "      --method: check only that method's limits (the other's are warnings)\n";
@@ -240,8 +240,8 @@ nlohmann::ordered_json bench_channel(const Args& args, const std::string& path, 
   namespace fs = std::filesystem;
   mps::SceneOverrides ov;
   if (args.has("--resolution")) ov.resolution = args.number("--resolution", 0);
-  const double from = args.has("--from") ? args.number("--from", 0) : 3.0;
-  const double span = args.has("--span") ? args.number("--span", 0) : 0.05;
+  const double from = args.has("--from") ? args.number("--from", 0) : 1.0;
+  const double span = args.has("--span") ? args.number("--span", 0) : 0.02;
   ov.end_time = from;
   const mps::Scene warm = mps::read_scene_file(path, ov);
   char tag[128];

@@ -13,7 +13,6 @@
 #include <span>
 #include <vector>
 
-#include "mps/loop.hpp"
 #include "mps/neighbour_search.hpp"
 #include "mps/types.hpp"
 
@@ -97,11 +96,6 @@ class PairWeights {
     const std::span<const int> js = list.of(i);
     const std::size_t off = static_cast<std::size_t>(i) * capacity_;
     weigh_row(w, js.data(), js.size(), xi, yi, xj, yj, w_.data() + off, w_r2_.data() + off);
-  }
-  /// Every target's row (parallel over targets).
-  template <class W>
-  void compute(const W& w, const NeighbourList& list, int n_targets, const Real* xt, const Real* yt, const Real* xj, const Real* yj) {
-    for_each_particle(n_targets, [&](int i) { compute_row(w, list, i, xt[i], yt[i], xj, yj); });
   }
   CachedPairs of(const NeighbourList& list, int i, Real xi, Real yi, const Real* xj, const Real* yj) const {
     const std::size_t off = static_cast<std::size_t>(i) * capacity_;
