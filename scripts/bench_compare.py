@@ -6,7 +6,7 @@ usage: scripts/bench_compare.py BASELINE NEW [--repeats R] [--particles N] [--th
 The machine's speed wanders (by up to 40% for seconds at a time), so the two binaries run one
 after the other, R times each, alternating, and their median ns per particle-step (each run's
 own median block) are compared. Build a baseline beside the working tree with
-`git worktree add ../baseline bench-baseline && cmake -S ../baseline -B ../baseline/build && cmake --build ../baseline/build --target mps_cli`.
+`git worktree add build/baseline bench-baseline`, then configure and build it in build/baseline/build (docs/performance.md).
 """
 import json
 import os

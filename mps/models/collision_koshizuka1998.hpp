@@ -28,6 +28,19 @@
 
 namespace mps {
 
+/// Whether some source j = js[k] lies closer than sqrt(d2) to (xi, yi) (and not on it): a loop
+/// the compiler vectorises (gathers, an integer or-reduction).
+inline bool any_closer(Real xi, Real yi, const Real* __restrict xj, const Real* __restrict yj, const int* __restrict js,
+                       std::size_t n, Real d2) {
+  int close = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const Real dx = xj[js[k]] - xi, dy = yj[js[k]] - yi;
+    const Real r2 = dx * dx + dy * dy;
+    close |= static_cast<int>(r2 < d2) & static_cast<int>(r2 != 0);
+  }
+  return close != 0;
+}
+
 struct CollisionKoshizuka1998 {
   Real distance;     // alpha DL
   Real restitution;  // e
@@ -38,6 +51,7 @@ struct CollisionKoshizuka1998 {
     const Real d2 = distance * distance;
     const Real share = uj ? (1 + restitution) / 2 : (1 + restitution);
     Vec2 du;
+    if (!any_closer(xi, yi, xj, yj, js.data(), js.size(), d2)) return du;  // most particles: no pair that close
     for (const int j : js) {
       const Real dx = xj[j] - xi, dy = yj[j] - yi;
       const Real r2 = dx * dx + dy * dy;
