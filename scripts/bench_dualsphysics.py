@@ -1,0 +1,61 @@
+#!/usr/bin/python3
+"""WC-MPS against DualSPHysics v5.4 CPU on its own 2D dam break, side by side.
+
+usage: scripts/bench_dualsphysics.py DSPH_SRC GENCASE [--threads T] [--repeats R]
+
+The same fluid count (39,762 particles: `mps bench --particles 40000`), R runs of each,
+alternating, one after the other; the medians of fluid particle-steps/s are compared
+(docs/performance.md). The DualSPHysics side is the shared comparator
+../shared/bench/dualsphysics_dambreak.sh, which builds DualSPHysics on its first call (about
+30 minutes on two cores); DSPH_SRC and GENCASE are as its header describes.
+"""
+import json
+import os
+import statistics
+import subprocess
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from weirlab.cli import Parser  # noqa: E402
+from weirlab.files import write_text  # noqa: E402
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+COMPARATOR = os.path.join(ROOT, "..", "shared", "bench", "dualsphysics_dambreak.sh")
+
+
+def last_json(out):
+    return json.loads([l for l in out.splitlines() if l.strip().startswith("{")][-1])
+
+
+def main():
+    ap = Parser(__doc__)
+    ap.add_argument("src", help="the DualSPHysics source directory")
+    ap.add_argument("gencase", help="the GenCase binary")
+    ap.add_argument("--threads", type=int, default=1)
+    ap.add_argument("--repeats", type=int, default=3)
+    args = ap.parse()
+    if not os.path.isfile(COMPARATOR):
+        ap.fail(COMPARATOR, "the shared DualSPHysics comparator (a file)")
+    mps = os.path.join(ROOT, "build", "bin", "mps")
+    rows = []
+    for _ in range(args.repeats):
+        d = last_json(subprocess.run(["bash", COMPARATOR, args.src, args.gencase, str(args.threads)],
+                                     check=True, capture_output=True, text=True).stdout)
+        m = last_json(subprocess.run([mps, "bench", "--particles", "40000", "--threads", str(args.threads)],
+                                     check=True, capture_output=True, text=True).stdout)
+        rows += [d, m]
+        print(json.dumps(d), json.dumps({k: m[k] for k in ("particles", "threads", "particle_steps_per_s")}), flush=True)
+    dsph = [r["fluid_particle_steps_per_s"] for r in rows if "code" in r]
+    ours = [r["particle_steps_per_s"] for r in rows if "code" not in r]
+    summary = {"threads": args.threads, "repeats": args.repeats,
+               "dualsphysics_M": [round(v / 1e6, 3) for v in dsph], "weirlab_M": [round(v / 1e6, 3) for v in ours],
+               "median_dualsphysics_M": round(statistics.median(dsph) / 1e6, 3),
+               "median_weirlab_M": round(statistics.median(ours) / 1e6, 3),
+               "ratio": round(statistics.median(ours) / statistics.median(dsph), 3)}
+    os.makedirs(os.path.join(ROOT, "build", "bench"), exist_ok=True)
+    write_text(os.path.join(ROOT, "build", "bench", "dualsphysics.json"), json.dumps(summary) + "\n")
+    print(json.dumps(summary))
+
+
+if __name__ == "__main__":
+    main()
