@@ -5,8 +5,8 @@ usage: scripts/bench_dualsphysics.py DSPH_SRC GENCASE [--threads T] [--repeats R
 
 The same fluid count (39,762 particles: `mps bench --particles 40000`), R runs of each,
 alternating, one after the other; the medians of fluid particle-steps/s are compared
-(docs/performance.md). The DualSPHysics side is the shared comparator
-../shared/bench/dualsphysics_dambreak.sh, which builds DualSPHysics on its first call (about
+(docs/performance.md). The DualSPHysics side is the comparator bench/dualsphysics_dambreak.sh
+of the shared folder beside the repository, which builds DualSPHysics on its first call (about
 30 minutes on two cores); DSPH_SRC and GENCASE are as its header describes.
 """
 import json
