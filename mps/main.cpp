@@ -185,10 +185,9 @@ nlohmann::ordered_json bench_json(const mps::Scene& scene, int fluid, int walls,
 }
 
 /// A closed scene (the dam break) scaled to `particles` fluid particles, its steps timed in blocks.
-nlohmann::ordered_json bench_scaled(const Args& args, const std::string& path, int threads) {
+nlohmann::ordered_json bench_scaled(const Args& args, const std::string& path, const mps::Scene& base, int threads) {
   const int particles = args.has("--particles") ? args.integer("--particles", 100, 100000000) : 40000;
   // The spacing that puts `particles` fluid particles in the column, a whole number across it.
-  const mps::Scene base = mps::read_scene_file(path);
   double area = 0;
   for (const auto& b : base.fluid_blocks) area += b.width() * b.height();
   const double width = base.fluid_blocks.front().width();
@@ -302,12 +301,13 @@ int cmd_bench(int argc, char** argv) {
   const int threads = args.has("--threads") ? threads_flag(args) : omp_get_max_threads();
   const std::string path = args.has("--scene") ? args.flags.at("--scene") : std::string(WEIRLAB_SOURCE_DIR) + "/scenes/dam_break.json";
   omp_set_num_threads(threads);
-  const bool channel = mps::read_scene_file(path, {}, {true, false}).inflow.has_value();
+  const mps::Scene base = mps::read_scene_file(path, {}, {true, false});
+  const bool channel = base.inflow.has_value();
   if (channel && args.has("--particles"))
     throw UsageError("error: (command line): --particles: only for a closed scene (a channel scene runs at its resolution; --resolution DL)");
   if (!channel && (args.has("--from") || args.has("--span") || args.has("--resolution")))
     throw UsageError("error: (command line): --from, --span, --resolution: only for a channel scene (a closed one is scaled by --particles)");
-  std::cout << (channel ? bench_channel(args, path, threads) : bench_scaled(args, path, threads)).dump() << std::endl;
+  std::cout << (channel ? bench_channel(args, path, threads) : bench_scaled(args, path, base, threads)).dump() << std::endl;
   return 0;
 }
 

@@ -730,7 +730,8 @@ SizeEstimate estimate_size(const Scene& s) {
   const double skin = s.mps.scheme == PressureScheme::semi_implicit ? 0.5 : 0.2;
   const double capacity = lattice_neighbour_count(s.mps.re_over_DL + skin, 1) + 32;
   const double lists = 2 * (capacity + 1) * 4;
-  const double moving = 10 * 8 + (s.mps.turbulence.enabled ? 4 * 8 : 0) + 6 + 16 + 13 + 16 + lists +
+  const double pair_weights = 2 * capacity * 2 * 8;  // w_ij and w_ij/r^2 of both fluid lists (operators/pairs.hpp)
+  const double moving = 10 * 8 + (s.mps.turbulence.enabled ? 4 * 8 : 0) + 6 + 16 + 13 + 16 + lists + pair_weights +
                         (s.mps.scheme == PressureScheme::semi_implicit ? 33 + capacity * 12 + 6 * 8 : 0);
   const double fixed = 5 * 8 + 11 + 8 + lists;
   const double snapshot = 7 * 8 + 5;  // the arrays a snapshot gathers

@@ -267,8 +267,7 @@ void Solver::number_density_(const W& w) {
 
 // The pressure of free-surface particle i with p = 0 on the water's edge DL/2 beyond it
 // (models/free_surface_pressure.hpp), its normal from its fluid and wall neighbours.
-template <class W>
-Real Solver::edge_pressure_(const W&, int i, Vec2 g) const {
+Real Solver::edge_pressure_(int i, Vec2 g) const {
   Vec2 in = inward(ff_pairs_(i));
   if (wall_.size() > 0) in += inward(fw_pairs_(i));
   return free_surface_pressure(in, g, scene_.fluid.density, scene_.mps.DL);
@@ -277,8 +276,7 @@ Real Solver::edge_pressure_(const W&, int i, Vec2 g) const {
 // 3b. Free surface (n* <= beta n0: p = 0), Tait pressure elsewhere; ghosts take their wall's.
 // (The semi-implicit scheme has no equation of state: its pressure is its Poisson solution,
 // step 3c; here it only marks the free surface and keeps the pressures it has.)
-template <class W>
-void Solver::pressure_(const W& w) {
+void Solver::pressure_() {
   const Real n0 = lattice_.n0, beta = scene_.mps.beta;
   FluidParticles& f = fluid_;
   for_each_particle(f.size(), [&](int i) { f.free_surface[i] = on_free_surface(f.n[i], beta, n0); });
@@ -298,7 +296,7 @@ void Solver::pressure_(const W& w) {
       default:
         if (!edge) f.p[i] = f.free_surface[i] ? Real(0) : eos(f.n[i]);  // Xiao & Jin (2016)
         else if (!f.free_surface[i]) f.p[i] = std::max(eos(f.n[i]), p_edge);  // no particle above the edge
-        else f.p[i] = edge_pressure_(w, i, g);  // p = 0 at the water's edge DL/2 out
+        else f.p[i] = edge_pressure_(i, g);  // p = 0 at the water's edge DL/2 out
     }
   });
   for_each_particle(wall_.size(), [&](int k) {
@@ -366,7 +364,7 @@ void Solver::semi_implicit_pressure_(const W& w, Real dt, const G& g_div) {
       default:
         if (!f.free_surface[i]) node_p_[i] = f.p[i];
         else if (!ppe.surface_at_edge) node_p_[i] = 0;  // Koshizuka & Oka (1996)
-        else node_p_[i] = edge_pressure_(w, i, g);
+        else node_p_[i] = edge_pressure_(i, g);
     }
   });
   for_each_particle(nw, [&](int k) {
@@ -583,7 +581,7 @@ void Solver::step_(const W& w) {
   t.lap(Phase::explicit_forces);
   number_density_(w);            // 3
   t.lap(Phase::number_density);
-  pressure_(w);
+  pressure_();
   if (scene_.mps.scheme == PressureScheme::semi_implicit) semi_implicit_pressure_(w, dt);
   t.lap(Phase::pressure);
   pressure_gradient_(w, dt);     // 4
@@ -642,7 +640,7 @@ std::optional<HealthFailure> Solver::health_() const {
 
 void Solver::refresh_diagnostics() {
   find_neighbours_();
-  std::visit([&](const auto& w) { number_density_(w); pressure_(w); }, weight_);
+  std::visit([&](const auto& w) { number_density_(w); pressure_(); }, weight_);
 }
 
 }  // namespace mps

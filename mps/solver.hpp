@@ -94,8 +94,8 @@ class Solver {
   template <class W> void sps_stress_(const W& w);
   template <class W> void explicit_forces_(const W& w, Real dt);
   template <class W> void number_density_(const W& w);
-  template <class W> void pressure_(const W& w);
-  template <class W> Real edge_pressure_(const W& w, int i, Vec2 g) const;
+  void pressure_();
+  Real edge_pressure_(int i, Vec2 g) const;
   template <class W> void semi_implicit_pressure_(const W& w, Real dt);
   template <class W, class G> void semi_implicit_pressure_(const W& w, Real dt, const G& divergence_weight);
   template <class W> void pressure_gradient_(const W& w, Real dt);

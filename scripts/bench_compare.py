@@ -18,10 +18,11 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from weirlab.cli import Parser  # noqa: E402
 
 
-def bench(binary, particles, threads):
+def mps_bench(binary, particles, threads):
+    """The JSON line of `BINARY bench --particles N --threads T`."""
     out = subprocess.run([binary, "bench", "--particles", str(particles), "--threads", str(threads)],
                          check=True, capture_output=True, text=True).stdout
-    return json.loads(out.strip().splitlines()[-1])["ns_per_particle_step"]
+    return json.loads(out.strip().splitlines()[-1])
 
 
 def main():
@@ -37,8 +38,8 @@ def main():
             ap.fail(b, "an mps binary (executable)")
     times = {"baseline": [], "new": []}
     for _ in range(args.repeats):
-        times["baseline"].append(bench(args.baseline, args.particles, args.threads))
-        times["new"].append(bench(args.new, args.particles, args.threads))
+        times["baseline"].append(mps_bench(args.baseline, args.particles, args.threads)["ns_per_particle_step"])
+        times["new"].append(mps_bench(args.new, args.particles, args.threads)["ns_per_particle_step"])
     med = {k: statistics.median(v) for k, v in times.items()}
     print(json.dumps({"particles": args.particles, "threads": args.threads, "repeats": args.repeats,
                       "baseline_ns": [round(v) for v in times["baseline"]], "new_ns": [round(v) for v in times["new"]],

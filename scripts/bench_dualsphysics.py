@@ -16,6 +16,7 @@ import subprocess
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from bench_compare import mps_bench  # noqa: E402
 from weirlab.cli import Parser  # noqa: E402
 from weirlab.files import write_text  # noqa: E402
 
@@ -41,8 +42,7 @@ def main():
     for _ in range(args.repeats):
         d = last_json(subprocess.run(["bash", COMPARATOR, args.src, args.gencase, str(args.threads)],
                                      check=True, capture_output=True, text=True).stdout)
-        m = last_json(subprocess.run([mps, "bench", "--particles", "40000", "--threads", str(args.threads)],
-                                     check=True, capture_output=True, text=True).stdout)
+        m = mps_bench(mps, 40000, args.threads)
         rows += [d, m]
         print(json.dumps(d), json.dumps({k: m[k] for k in ("particles", "threads", "particle_steps_per_s")}), flush=True)
     dsph = [r["fluid_particle_steps_per_s"] for r in rows if "code" in r]

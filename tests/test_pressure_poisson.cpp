@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <tuple>
 #include <vector>
 
 #include "mps/lattice.hpp"
@@ -17,15 +18,26 @@
 namespace mps {
 namespace {
 
+/// p = x^2 + y^2 on a full lattice of `side` nodes: the interior (whole support in the lattice)
+/// unknown, the outer band Dirichlet.
+struct QuadraticBand {
+  double DL = 0.004, re = 3.5 * DL;
+  CubicSpiky w{re};
+  LatticeConstants lc;
+  test::Lattice L;
+  int n;
+  std::vector<std::uint8_t> dirichlet;
+  explicit QuadraticBand(int side)
+      : lc(lattice_constants(w, DL)), L(test::make_lattice(DL, re, side, 0.37, -0.21)), n(static_cast<int>(L.x.size())), dirichlet(n, 1) {
+    for (const int i : L.interior) dirichlet[i] = 0;
+  }
+  double phi(int i) const { return L.x[i] * L.x[i] + L.y[i] * L.y[i]; }
+};
+
 TEST(PressurePoisson, RecoversAQuadraticFieldInsideADirichletBand) {
-  const double DL = 0.004, re = 3.5 * DL;
-  const CubicSpiky w{re};
-  const LatticeConstants lc = lattice_constants(w, DL);
-  const test::Lattice L = test::make_lattice(DL, re, 14, 0.37, -0.21);
-  const int n = static_cast<int>(L.x.size());
-  std::vector<std::uint8_t> dirichlet(n, 1);
-  for (const int i : L.interior) dirichlet[i] = 0;  // nodes whose whole support lies in the lattice
-  auto phi = [&](int i) { return L.x[i] * L.x[i] + L.y[i] * L.y[i]; };
+  const QuadraticBand band(14);
+  const auto& [w, lc, L, n, dirichlet] = std::tie(band.w, band.lc, band.L, band.n, band.dirichlet);
+  auto phi = [&](int i) { return band.phi(i); };
   std::vector<double> p(n), source(n, 4.0);
   for (int i = 0; i < n; ++i) p[i] = dirichlet[i] ? phi(i) : 0.0;
   PressurePoisson ppe;
@@ -57,14 +69,9 @@ TEST(PressurePoisson, RecoversAQuadraticFieldInsideADirichletBand) {
 }
 
 TEST(PressurePoisson, IncompleteCholeskyFindsTheSameFieldInFewerIterations) {
-  const double DL = 0.004, re = 3.5 * DL;
-  const CubicSpiky w{re};
-  const LatticeConstants lc = lattice_constants(w, DL);
-  const test::Lattice L = test::make_lattice(DL, re, 24, 0.37, -0.21);
-  const int n = static_cast<int>(L.x.size());
-  std::vector<std::uint8_t> dirichlet(n, 1);
-  for (const int i : L.interior) dirichlet[i] = 0;
-  auto phi = [&](int i) { return L.x[i] * L.x[i] + L.y[i] * L.y[i]; };
+  const QuadraticBand band(24);
+  const auto& [w, lc, L, n, dirichlet] = std::tie(band.w, band.lc, band.L, band.n, band.dirichlet);
+  auto phi = [&](int i) { return band.phi(i); };
   auto neighbours = [&](int i, auto&& f) { for (const int j : L.neighbours[i]) f(j); };
   const double tol = 1e-10;
   int iterations[2] = {0, 0};

@@ -75,8 +75,7 @@ void write_run_record(const std::string& path, const Solver& solver, int threads
                              {"divergence", s.mps.ppe.divergence == PpeDivergence::mps ? "mps" : "number_density_rate"},
                              {"pair_term", s.mps.ppe.pair_term_implicit ? "implicit" : "explicit"},
                              {"linear_solver", s.mps.ppe.pair_term_implicit ? "bicgstab" : "conjugate_gradient"},
-                             {"preconditioner", s.mps.ppe.preconditioner == PpePreconditioner::jacobi ? "jacobi" : "incomplete_factorisation"},
-                             {"seconds", solver.phase_times().seconds(Phase::pressure)}};
+                             {"preconditioner", s.mps.ppe.preconditioner == PpePreconditioner::jacobi ? "jacobi" : "incomplete_factorisation"}};
   // wall seconds per phase of the steps since the run (or its restart) began (phase_times.hpp)
   const PhaseTimes& pt = solver.phase_times();
   for (int k = 0; k < static_cast<int>(Phase::count); ++k)
