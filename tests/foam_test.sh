@@ -95,7 +95,19 @@ sys.exit(0 if ok else 1)
 PY
 
 # ---- a killed run continues (--restart) and ends where the uninterrupted one did -------------------
+# first interFoam alone is stopped by SIGTERM (a shutdown signals every process): foam_run records
+# the run `stopped`, naming the restart, and exits 3
 "$run" "$src/scenes/weir_free.json" --out "$work/weir_killed" --cell-size 0.02 --end-time 4.5 > /dev/null 2>&1 &
+pid=$!
+for _ in $(seq 1 3000); do grep -q "^Time = 2\.6" "$work/weir_killed/logs/interFoam_2.log" 2> /dev/null && break; sleep 0.2; done
+pkill -TERM -P "$pid" interFoam; wait "$pid"
+check "signalled run exits 3" test $? -eq 3
+check "signalled run: run.json stopped, naming the restart" $py -c '
+import json, sys
+r = json.load(open(sys.argv[1]))
+sys.exit(0 if r["status"] == "stopped" and "foam_run --restart" in r["reason"] else 1)' "$work/weir_killed/run.json"
+# then the restart is killed outright (SIGKILL, foam_run first: it records nothing)
+"$run" --restart "$work/weir_killed" > /dev/null 2>&1 &
 pid=$!
 # killed once it solves past 3.8 s (3.75 s is then written); a later time directory whose U is cut
 # short, as a kill in mid-write leaves it, is added: the restart must reject it and continue from 3.75 s
@@ -105,7 +117,7 @@ kill -9 "$pid"; [ -n "$kids" ] && kill $kids; wait "$pid" 2> /dev/null
 sleep 1
 cp -r "$work/weir_killed/case/3.75" "$work/weir_killed/case/4.2"
 head -c 2000 "$work/weir_killed/case/3.75/U" > "$work/weir_killed/case/4.2/U"
-check "killed run: stopped in its second stage" test ! -e "$work/weir_killed/run.json" -a -e "$work/weir_killed/logs/interFoam_2.log"
+check "killed run: stopped in its second stage, the stopped record gone with the restart" test ! -e "$work/weir_killed/run.json" -a -e "$work/weir_killed/logs/interFoam_2.log"
 "$run" --restart "$work/weir_killed" > "$work/weir_killed.log" 2>&1
 check "restart exits 0" test $? -eq 0
 check "restart: continued from t = 3.75 s, the partial 4.2 s rejected" grep -q "continues from t = 3.75 s on 1 rank" "$work/weir_killed.log"
