@@ -16,6 +16,9 @@ struct FluidParticles {
   // derived each step
   std::vector<Real> p, n;
   std::vector<std::uint8_t> free_surface;
+  // the positions the neighbour lists were built at (solver.hpp: a list holds on while every
+  // particle stays within half the skin of them)
+  std::vector<Real> x_listed, y_listed;
   // per-step accelerations (scratch): explicit (viscous + gravity) and pressure parts
   std::vector<Real> ax_explicit, ay_explicit, ax_pressure, ay_pressure;
   // LES-SPS at x^n (kept only when the scene has turbulence): eddy viscosity, tau / rho
@@ -24,6 +27,7 @@ struct FluidParticles {
 
   int size() const { return static_cast<int>(x.size()); }
   void resize(int count) {
+    ++layout_changes;
     for_each_real([&](std::vector<Real>& a) { a.assign(count, 0); });
     id.assign(count, 0);
     role.assign(count, 0);
@@ -36,8 +40,12 @@ struct FluidParticles {
     role.reserve(cap);
     free_surface.reserve(cap);
   }
+  /// Particles removed or appended since the set was made: the neighbour lists' indices hold
+  /// while it is unchanged.
+  long layout_changes = 0;
   /// Removes particle i (the last particle takes its place).
   void remove(int i) {
+    ++layout_changes;
     const int last = size() - 1;
     for_each_real([&](std::vector<Real>& a) { a[i] = a[last]; a.pop_back(); });
     id[i] = id[last]; id.pop_back();
@@ -45,6 +53,7 @@ struct FluidParticles {
     free_surface[i] = free_surface[last]; free_surface.pop_back();
   }
   void append(Real x_, Real y_, Real u_, Real v_, std::int32_t id_, Role role_) {
+    ++layout_changes;
     for_each_real([&](std::vector<Real>& a) { a.push_back(0); });
     x.back() = x_, y.back() = y_, u.back() = u_, v.back() = v_;
     id.push_back(id_);
@@ -55,7 +64,7 @@ struct FluidParticles {
  private:
   template <class F>
   void for_each_real(F&& f) {
-    for (auto* a : {&x, &y, &u, &v, &p, &n, &ax_explicit, &ay_explicit, &ax_pressure, &ay_pressure}) f(*a);
+    for (auto* a : {&x, &y, &u, &v, &p, &n, &x_listed, &y_listed, &ax_explicit, &ay_explicit, &ax_pressure, &ay_pressure}) f(*a);
     if (sps)
       for (auto* a : {&nu_t, &tau_xx, &tau_xy, &tau_yy}) f(*a);
   }

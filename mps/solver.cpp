@@ -113,20 +113,40 @@ Real Solver::max_speed() const {
   return std::sqrt(max_over_particles(fluid_.size(), [&](int i) { return fluid_.u[i] * fluid_.u[i] + fluid_.v[i] * fluid_.v[i]; }));
 }
 
-// 1. Cell-linked list at x^n: bin the fluid, reorder it by cell, list the neighbours.
-void Solver::find_neighbours_() {
+// 1. Verlet lists (Verlet 1967) at x_listed: the pairs within re + skin. Built from the cell-linked
+//    list (bin the fluid, reorder it by cell), at x^n or, continuing a checkpoint, where the lists
+//    it held were built (the same lists, so the run continues bit for bit).
+void Solver::find_neighbours_(bool at_listed) {
   FluidParticles& f = fluid_;
   const int nf = f.size();
-  fluid_grid_.bin(f.x.data(), f.y.data(), nf);
-  const auto& order = fluid_grid_.order();
-  reorder_(order, f.x, f.y, f.u, f.v, f.p, f.n, f.id, f.free_surface, f.role);
-  const Real radius = re_ + skin_;
-  find_neighbours(fluid_grid_, f.x.data(), f.y.data(), f.x.data(), f.y.data(), nf, nullptr, radius, true, ff_);
-  if (wall_.size() > 0) {
-    find_neighbours(wall_grid_, wall_.x.data(), wall_.y.data(), f.x.data(), f.y.data(), nf, nullptr, radius, false, fw_);
-    find_neighbours(fluid_grid_, f.x.data(), f.y.data(), wall_.x.data(), wall_.y.data(), wall_.size(),
-                    wall_.is_wall.data(), radius, false, wf_);
+  if (!at_listed) {
+    f.x_listed.assign(f.x.begin(), f.x.end());
+    f.y_listed.assign(f.y.begin(), f.y.end());
   }
+  fluid_grid_.bin(f.x_listed.data(), f.y_listed.data(), nf);
+  const auto& order = fluid_grid_.order();
+  reorder_(order, f.x, f.y, f.x_listed, f.y_listed, f.u, f.v, f.p, f.n, f.id, f.free_surface, f.role);
+  const Real radius = re_ + skin_;
+  const Real *xl = f.x_listed.data(), *yl = f.y_listed.data();
+  find_neighbours(fluid_grid_, xl, yl, xl, yl, nf, nullptr, radius, true, ff_);
+  if (wall_.size() > 0) {
+    find_neighbours(wall_grid_, wall_.x.data(), wall_.y.data(), xl, yl, nf, nullptr, radius, false, fw_);
+    find_neighbours(fluid_grid_, xl, yl, wall_.x.data(), wall_.y.data(), wall_.size(), wall_.is_wall.data(), radius, false, wf_);
+  }
+  lists_current_ = true;
+  listed_layout_ = f.layout_changes;
+  ++list_builds_;
+}
+
+// A pair left out of the lists was re + skin apart; it stays beyond re while each particle moves
+// less than skin/2 from x_listed. The lists hold for this step if the particles are that close at
+// x^n with room for the step's move to x* and x^{n+1}: twice the larger of the last step's move and
+// dt |u|_max. The move is measured at x* and x^{n+1} (max_listed_displacement_, a health check).
+bool Solver::lists_hold_() const {
+  const FluidParticles& f = fluid_;
+  if (!lists_current_ || listed_layout_ != f.layout_changes) return false;
+  const Real move = std::max(max_step_displacement_, clock_.dt * max_speed());
+  return listed_displacement_() + 2 * move < 0.5 * skin_;
 }
 
 // The pair weights of fluid particle i's fluid and wall neighbours at the current positions.
@@ -169,6 +189,15 @@ void Solver::explicit_forces_(StepContext& c, Real dt) {
     return f.u[i] * f.u[i] + f.v[i] * f.v[i];
   });
   max_step_displacement_ = dt * std::sqrt(max_step_displacement_);
+  max_listed_displacement_ = listed_displacement_();
+}
+
+Real Solver::listed_displacement_() const {
+  const FluidParticles& f = fluid_;
+  return std::sqrt(max_over_particles(f.size(), [&](int i) {
+    const Real dx = f.x[i] - f.x_listed[i], dy = f.y[i] - f.y_listed[i];
+    return dx * dx + dy * dy;
+  }));
 }
 
 // 3a. Number density at x*: fluid from fluid and walls; walls from fluid plus their static part.
@@ -214,6 +243,7 @@ void Solver::pressure_gradient_(StepContext& c, Real dt) {
     return ax * ax + ay * ay;
   });
   max_accel_ = std::sqrt(max_accel_);
+  max_listed_displacement_ = std::max(max_listed_displacement_, listed_displacement_());
 }
 
 // Settling drag of the scene's start-up phase.
@@ -260,7 +290,8 @@ void Solver::step_() {
   PhaseTimes& t = phase_times_;
   StepContext c = context_();
   t.start();
-  find_neighbours_();            // 1
+  if (!lists_current_) find_neighbours_(resume_at_listed_);  // 1 (a checkpoint's lists)
+  if (!lists_hold_()) find_neighbours_(false);
   t.lap(Phase::neighbours);
   explicit_forces_(c, dt);       // 2
   t.lap(Phase::explicit_forces);
@@ -297,9 +328,10 @@ std::optional<HealthFailure> Solver::health_() const {
     std::snprintf(buf, sizeof buf, "number density beyond bound: a particle has more than %d neighbours within re", ff_.capacity);
     return HealthFailure{buf};
   }
-  if (2 * max_step_displacement_ > skin_) {
-    std::snprintf(buf, sizeof buf, "a particle moved %.3g DL in one step, more than half the neighbour-list skin (%.2g DL)",
-                  max_step_displacement_ / scene_.mps.DL, scene_.mps.skin_over_DL);
+  if (2 * max_listed_displacement_ > skin_) {
+    std::snprintf(buf, sizeof buf,
+                  "a particle moved %.3g DL from where the neighbour lists were built (%.3g DL in its last step), more than half their skin (%.2g DL)",
+                  max_listed_displacement_ / scene_.mps.DL, max_step_displacement_ / scene_.mps.DL, scene_.mps.skin_over_DL);
     return HealthFailure{buf};
   }
   if (boundary_failure_) return HealthFailure{*boundary_failure_};
@@ -324,7 +356,7 @@ std::optional<HealthFailure> Solver::health_() const {
 }
 
 void Solver::refresh_diagnostics() {
-  find_neighbours_();
+  find_neighbours_(false);
   StepContext c = context_();
   number_density_(c);
   mark_free_surface_();

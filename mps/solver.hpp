@@ -1,7 +1,9 @@
 #pragma once
 // The MPS time step (Shakibaeinia & Jin 2010; Xiao & Jin 2016), reading like the algorithm:
 //
-//   1. neighbour lists at x^n (cell-linked list, rebuilt every step, particles reordered by cell)
+//   1. neighbour lists at x^n: Verlet lists of radius re + skin, kept while every particle stays
+//      within half the skin of where they were built, else rebuilt from a cell-linked list with
+//      the particles reordered by cell
 //   2. explicit forces: viscosity + turbulence + g -> u*, x*
 //   3. number density n* -> free surface (n* <= beta n0) -> p by the pressure scheme (schemes/:
 //      an equation of state, or a pressure Poisson equation)
@@ -73,6 +75,18 @@ class Solver {
   const PhaseTimes& phase_times() const { return phase_times_; }
   /// Recomputes n, p of fluid and walls at the current positions (after a restart load or at t = 0).
   void refresh_diagnostics();
+  /// The neighbour lists a checkpoint continues with: rebuilt at fluid().x_listed (when the
+  /// lists held at the checkpoint) or at x, and the step displacement their next test reads.
+  bool lists_held() const { return lists_current_ && listed_layout_ == fluid_.layout_changes; }
+  Real step_displacement() const { return max_step_displacement_; }
+  void resume_lists(bool at_listed, Real step_displacement) {
+    lists_current_ = false;
+    resume_at_listed_ = at_listed;
+    max_step_displacement_ = step_displacement;
+  }
+  long list_builds() const { return list_builds_; }  // since the solver was made
+  const NeighbourList& fluid_neighbours() const { return ff_; }       // fluid -> fluid
+  const NeighbourList& fluid_wall_neighbours() const { return fw_; }  // fluid -> wall
 
   // open boundaries (a channel scene): the storage pool, the inflow and the outflow
   bool open() const { return inflow_.has_value(); }
@@ -88,7 +102,9 @@ class Solver {
   Outflow* outflow_state() { return outflow_ ? &*outflow_ : nullptr; }
 
  private:
-  void find_neighbours_();
+  void find_neighbours_(bool at_listed);
+  bool lists_hold_() const;
+  Real listed_displacement_() const;  // max |x - x_listed| over the fluid
   StepContext context_();
   template <class W> void weigh_pairs_(const W& w, int i);
   void explicit_forces_(StepContext& c, Real dt);
@@ -126,6 +142,10 @@ class Solver {
   PhaseTimes phase_times_;
   Clock clock_;
   Real max_step_displacement_ = 0, max_accel_ = 0;
+  // the neighbour lists: built at x_listed, for the particle set of layout_changes = listed_layout_
+  bool lists_current_ = false, resume_at_listed_ = false;
+  long listed_layout_ = -1, list_builds_ = 0;
+  Real max_listed_displacement_ = 0;  // the largest |x - x_listed| at x* and x^{n+1} of this step
   // reorder scratch (reused every step), one per element type
   std::vector<Real> scratch_r_;
   std::vector<std::int32_t> scratch_i_;

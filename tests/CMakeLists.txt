@@ -8,6 +8,7 @@ add_executable(unit_tests
   test_weight_function.cpp
   test_operators.cpp
   test_neighbour_search.cpp
+  test_verlet_lists.cpp
   test_free_surface.cpp
   test_scene_errors.cpp
   test_restart.cpp

@@ -30,6 +30,12 @@ void write_checkpoint(const std::string& path, const Solver& solver, const RunPr
     h5::write(fg.get(), "id", f.id);
     h5::write(fg.get(), "free_surface", f.free_surface);
     h5::write(fg.get(), "role", f.role);
+    // the neighbour lists, when they still hold: the restart rebuilds them where they were built
+    h5::write_attr(r, "step_displacement", solver.step_displacement());
+    if (solver.lists_held()) {
+      h5::write(fg.get(), "x_listed", f.x_listed);
+      h5::write(fg.get(), "y_listed", f.y_listed);
+    }
     if (solver.open()) {  // the storage pool and the state of the open boundaries
       h5::Handle og = h5::create_group(r, "open_boundaries");
       h5::write(og.get(), "stored_ids", solver.pool().ids());
@@ -90,6 +96,13 @@ RunProgress read_checkpoint(const std::string& path, Solver& solver, const std::
   f.id = h5::read<std::int32_t>(fg.get(), "id");
   f.free_surface = h5::read<std::uint8_t>(fg.get(), "free_surface");
   f.role = h5::read<std::uint8_t>(fg.get(), "role");
+  // a checkpoint without them (the lists were due for a rebuild) rebuilds at x
+  const bool listed = h5::exists(fg.get(), "x_listed");
+  if (listed) {
+    f.x_listed = h5::read<Real>(fg.get(), "x_listed");
+    f.y_listed = h5::read<Real>(fg.get(), "y_listed");
+  }
+  solver.resume_lists(listed, h5::has_attr(r, "step_displacement") ? h5::read_attr_double(r, "step_displacement") : Real(0));
   if (solver.open()) {
     h5::Handle og = h5::open_group(r, "open_boundaries");
     solver.pool_state().ids() = h5::read<std::int32_t>(og.get(), "stored_ids");

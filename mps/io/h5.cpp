@@ -59,6 +59,7 @@ Handle open_group(hid_t loc, const std::string& name) {
 }
 
 bool exists(hid_t loc, const std::string& name) { return H5Lexists(loc, name.c_str(), H5P_DEFAULT) > 0; }
+bool has_attr(hid_t loc, const std::string& name) { return H5Aexists(loc, name.c_str()) > 0; }
 
 template <class T>
 void write(hid_t loc, const std::string& name, const std::vector<T>& data) {

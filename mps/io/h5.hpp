@@ -28,6 +28,7 @@ Handle open_file(const std::string& path);  // read-only
 Handle create_group(hid_t loc, const std::string& name);
 Handle open_group(hid_t loc, const std::string& name);
 bool exists(hid_t loc, const std::string& name);
+bool has_attr(hid_t loc, const std::string& name);
 
 template <class T> void write(hid_t loc, const std::string& name, const std::vector<T>& data);
 template <class T> std::vector<T> read(hid_t loc, const std::string& name);

@@ -1,0 +1,113 @@
+// Verlet neighbour lists (solver.hpp, step 1): the lists a step keeps hold every pair within re at
+// the positions the step ends at, against the brute-force oracle; they are kept for several steps
+// and rebuilt when the particles have moved or the particle set has changed; and a checkpoint
+// written while they are kept continues bit for bit.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <string>
+
+#include "mps/geometry.hpp"
+#include "mps/io/checkpoint.hpp"
+#include "mps/scene.hpp"
+#include "mps/solver.hpp"
+#include "test_support.hpp"
+
+namespace mps {
+namespace {
+
+Scene scene_of(const std::string& file, double resolution) {
+  SceneOverrides ov;
+  ov.resolution = resolution;
+  ov.end_time = 1;
+  return read_scene_file(test::source_path(file), ov);
+}
+
+bool listed(const NeighbourList& list, int i, int j) {
+  const auto row = list.of(i);
+  return std::find(row.begin(), row.end(), j) != row.end();
+}
+
+/// The pairs within re the lists of the last step miss, at the positions it ended at: fluid-fluid
+/// and fluid-wall, by testing every pair.
+int missing_pairs(const Solver& s) {
+  const FluidParticles& f = s.fluid();
+  const WallParticles& w = s.wall();
+  const double re2 = s.re() * s.re();
+  int missing = 0;
+  for (int i = 0; i < f.size(); ++i) {
+    for (int j = 0; j < f.size(); ++j) {
+      const double dx = f.x[j] - f.x[i], dy = f.y[j] - f.y[i];
+      if (j != i && dx * dx + dy * dy < re2 && !listed(s.fluid_neighbours(), i, j)) ++missing;
+    }
+    for (int k = 0; k < w.size(); ++k) {
+      const double dx = w.x[k] - f.x[i], dy = w.y[k] - f.y[i];
+      if (dx * dx + dy * dy < re2 && !listed(s.fluid_wall_neighbours(), i, k)) ++missing;
+    }
+  }
+  return missing;
+}
+
+/// Steps the scene to t = `until`, checking after every step that no pair within re is missing; returns the
+/// list builds per step, and in `layout_changes` the particles added and removed.
+double builds_per_step(const Scene& scene, double until, long* layout_changes = nullptr) {
+  Solver s(scene, build_particles(scene));
+  const long builds0 = s.list_builds(), layout0 = s.fluid().layout_changes;
+  int steps = 0;
+  for (int k = 0; s.clock().t < until; ++k, ++steps) {
+    const auto e = s.step();
+    EXPECT_FALSE(e.has_value()) << "step " << k << ": " << e->reason;
+    // a step that added or removed particles leaves its lists to the next step, which rebuilds them
+    if (s.lists_held()) EXPECT_EQ(missing_pairs(s), 0) << "step " << k;
+    if (::testing::Test::HasFailure()) break;
+  }
+  const double rate = double(s.list_builds() - builds0) / steps;
+  std::printf("%s: %d steps to t = %.3f s, %.3f list builds per step\n", scene.name.c_str(), steps, s.clock().t, rate);
+  if (layout_changes) *layout_changes = s.fluid().layout_changes - layout0;
+  return rate;
+}
+
+// The dam break's collapse at a/10 to t = 0.25 s (the surge at about 2 m/s).
+TEST(VerletLists, HoldEveryPairWithinReInTheDamBreak) {
+  const double rate = builds_per_step(scene_of("scenes/dam_break.json", 0.00571), 0.25);
+  EXPECT_LT(rate, 0.5) << "the lists are rebuilt nearly every step";
+  EXPECT_GT(rate, 0.0);
+}
+
+// An open channel: the inflow adds particles and the outfall removes them; each change rebuilds.
+TEST(VerletLists, HoldEveryPairWithinReInAnOpenChannel) {
+  long changes = 0;
+  const double rate = builds_per_step(scene_of("tests/scenes/plain_channel.json", 0.02), 0.6, &changes);
+  EXPECT_GT(changes, 10) << "the inflow released and the outfall took no particles: the test does not test them";
+  EXPECT_GT(rate, 0.0);
+  EXPECT_LE(rate, 1.0);
+}
+
+// A checkpoint written while the lists are kept rebuilds them where they were built: the continued
+// run steps on as the uninterrupted one, bit for bit.
+TEST(VerletLists, ACheckpointWithKeptListsContinuesBitForBit) {
+  const Scene scene = scene_of("scenes/dam_break.json", 0.00571);
+  Solver a(scene, build_particles(scene));
+  int k = 0;
+  for (; k < 400 && !(a.lists_held() && a.list_builds() > 2 && a.fluid().x != a.fluid().x_listed); ++k)
+    ASSERT_FALSE(a.step().has_value());
+  ASSERT_LT(k, 400) << "no step kept its lists";
+  const std::string path = test::scratch_dir("verlet_checkpoint") + "/checkpoint.h5";
+  write_checkpoint(path, a, RunProgress{}, "h");
+  Solver b(scene, build_particles(scene));
+  read_checkpoint(path, b, "h");
+  for (int step = 0; step < 100; ++step) {
+    ASSERT_FALSE(a.step().has_value());
+    ASSERT_FALSE(b.step().has_value());
+  }
+  ASSERT_EQ(a.fluid().size(), b.fluid().size());
+  for (int i = 0; i < a.fluid().size(); ++i) {
+    ASSERT_EQ(a.fluid().x[i], b.fluid().x[i]) << i;
+    ASSERT_EQ(a.fluid().u[i], b.fluid().u[i]) << i;
+    ASSERT_EQ(a.fluid().p[i], b.fluid().p[i]) << i;
+  }
+}
+
+}  // namespace
+}  // namespace mps
