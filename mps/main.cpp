@@ -246,6 +246,7 @@ nlohmann::ordered_json bench_scaled(const BenchArgs& args, const std::string& pa
       if (auto f = solver.step()) throw std::runtime_error("error: " + path + ": bench: the run diverged: " + f->reason);
   }
   solver.phase_times().reset();
+  const long builds0 = solver.list_builds();
   // Timed in blocks of at least 1 s (or --steps steps); the machine is shared, so the median
   // block is the figure and the fastest block is reported beside it.
   using clock = std::chrono::steady_clock;
@@ -272,6 +273,7 @@ nlohmann::ordered_json bench_scaled(const BenchArgs& args, const std::string& pa
   // CPU time of all threads: the figure that a shared machine's other jobs disturb least
   std::sort(cpu_per_step.begin(), cpu_per_step.end());
   j["cpu_ns_per_particle_step"] = 1e9 * cpu_per_step[cpu_per_step.size() / 2] / solver.fluid().size();
+  j["steps_per_list_build"] = double(steps) / std::max(1L, solver.list_builds() - builds0);
   return j;
 }
 
@@ -303,7 +305,7 @@ nlohmann::ordered_json bench_channel(const BenchArgs& args, const std::string& p
   const long steps0 = record(state).at("steps").get<long>();
   mps::PhaseTimes phases;
   std::vector<double> per_step;
-  long steps = 0;
+  long steps = 0, builds = 0;
   double seconds = 0;
   nlohmann::json r;
   for (int b = 0; b < 3; ++b) {
@@ -326,6 +328,7 @@ nlohmann::ordered_json bench_channel(const BenchArgs& args, const std::string& p
       t += v;
     }
     const long s = r.at("steps").get<long>() - steps0;
+    builds += r.at("neighbour_list_builds").get<long>();
     per_step.push_back(t / s);
     steps += s;
     seconds += t;
@@ -337,6 +340,7 @@ nlohmann::ordered_json bench_channel(const BenchArgs& args, const std::string& p
   j["from"] = from;
   j["span"] = span;
   j["wall_s_per_simulated_s"] = seconds / (3 * span);
+  j["steps_per_list_build"] = double(steps) / std::max(1L, builds);
   return j;
 }
 

@@ -135,7 +135,6 @@ void Solver::find_neighbours_(bool at_listed) {
   }
   lists_current_ = true;
   listed_layout_ = f.layout_changes;
-  ++list_builds_;
 }
 
 // A pair left out of the lists was re + skin apart; it stays beyond re while each particle moves
@@ -291,7 +290,10 @@ void Solver::step_() {
   StepContext c = context_();
   t.start();
   if (!lists_current_) find_neighbours_(resume_at_listed_);  // 1 (a checkpoint's lists)
-  if (!lists_hold_()) find_neighbours_(false);
+  if (!lists_hold_()) {
+    find_neighbours_(false);
+    ++list_builds_;
+  }
   t.lap(Phase::neighbours);
   explicit_forces_(c, dt);       // 2
   t.lap(Phase::explicit_forces);

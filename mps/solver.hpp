@@ -84,7 +84,7 @@ class Solver {
     resume_at_listed_ = at_listed;
     max_step_displacement_ = step_displacement;
   }
-  long list_builds() const { return list_builds_; }  // since the solver was made
+  long list_builds() const { return list_builds_; }  // by the steps since the solver was made
   const NeighbourList& fluid_neighbours() const { return ff_; }       // fluid -> fluid
   const NeighbourList& fluid_wall_neighbours() const { return fw_; }  // fluid -> wall
 

@@ -90,9 +90,9 @@ TEST(VerletLists, ACheckpointWithKeptListsContinuesBitForBit) {
   const Scene scene = scene_of("scenes/dam_break.json", 0.00571);
   Solver a(scene, build_particles(scene));
   int k = 0;
-  for (; k < 400 && !(a.lists_held() && a.list_builds() > 2 && a.fluid().x != a.fluid().x_listed); ++k)
+  for (; k < 1000 && !(a.lists_held() && a.list_builds() > 1 && a.fluid().x != a.fluid().x_listed); ++k)
     ASSERT_FALSE(a.step().has_value());
-  ASSERT_LT(k, 400) << "no step kept its lists";
+  ASSERT_LT(k, 1000) << "no step kept its lists";
   const std::string path = test::scratch_dir("verlet_checkpoint") + "/checkpoint.h5";
   write_checkpoint(path, a, RunProgress{}, "h");
   Solver b(scene, build_particles(scene));

@@ -70,6 +70,7 @@ void write_run_record(const std::string& path, const Solver& solver, int threads
   const PhaseTimes& pt = solver.phase_times();
   for (int k = 0; k < static_cast<int>(Phase::count); ++k)
     j["phase_seconds"][std::string(phase_names[k])] = pt.seconds(static_cast<Phase>(k));
+  j["neighbour_list_builds"] = solver.list_builds();  // by the steps since the run (or its restart) began
   j["threads"] = threads;
   j["wall_seconds"] = wall_seconds;
   j["cpu_seconds"] = cpu_seconds;
