@@ -142,8 +142,7 @@ void Solver::find_neighbours_(bool at_listed) {
 // x^n with room for the step's move to x* and x^{n+1}: twice the larger of the last step's move and
 // dt |u|_max. The move is measured at x* and x^{n+1} (max_listed_displacement_, a health check).
 bool Solver::lists_hold_() const {
-  const FluidParticles& f = fluid_;
-  if (!lists_current_ || listed_layout_ != f.layout_changes) return false;
+  if (!lists_held()) return false;
   const Real move = std::max(max_step_displacement_, clock_.dt * max_speed());
   return listed_displacement_() + 2 * move < 0.5 * skin_;
 }

@@ -55,11 +55,11 @@ double builds_per_step(const Scene& scene, double until, long* layout_changes = 
   Solver s(scene, build_particles(scene));
   const long builds0 = s.list_builds(), layout0 = s.fluid().layout_changes;
   int steps = 0;
-  for (int k = 0; s.clock().t < until; ++k, ++steps) {
+  for (; s.clock().t < until; ++steps) {
     const auto e = s.step();
-    EXPECT_FALSE(e.has_value()) << "step " << k << ": " << e->reason;
+    EXPECT_FALSE(e.has_value()) << "step " << steps << ": " << e->reason;
     // a step that added or removed particles leaves its lists to the next step, which rebuilds them
-    if (s.lists_held()) EXPECT_EQ(missing_pairs(s), 0) << "step " << k;
+    if (s.lists_held()) EXPECT_EQ(missing_pairs(s), 0) << "step " << steps;
     if (::testing::Test::HasFailure()) break;
   }
   const double rate = double(s.list_builds() - builds0) / steps;
