@@ -1,7 +1,7 @@
 // The `mps` command (its command line parsed by CLI11: mps/command_line.hpp).
 //   mps run SCENE --out DIR [--replace] [--threads N] [--resolution DL] [--end-time T]
 //   mps run --restart DIR [--threads N] [--end-time T]
-//   mps bench [--particles N] [--threads T] [--steps S] [--scene FILE]
+//   mps bench [--particles N] [--threads T] [--steps S | --span S] [--scene FILE]
 //   mps bench --scene CHANNEL_SCENE [--resolution DL] [--from T] [--span S] [--threads T]
 //   mps scene SCENE [--resolution DL] [--end-time T] [--cell-size H] [--method mps|foam]
 //   mps keys
@@ -41,7 +41,8 @@ const char* usage =
     "  mps run SCENE --out DIR [--replace] [--threads N] [--resolution DL] [--end-time T]\n"
     "      --replace: empty an --out that holds a run of another scene first\n"
     "  mps run --restart DIR [--threads N] [--end-time T]\n"
-    "  mps bench [--particles N] [--threads T] [--steps S] [--scene FILE]\n"
+    "  mps bench [--particles N] [--threads T] [--steps S | --span S] [--scene FILE]\n"
+    "      a closed scene: blocks of S steps after a warm-up, or (--span) one block from rest to S s\n"
     "  mps bench --scene CHANNEL_SCENE [--resolution DL] [--from T] [--span S] [--threads T]\n"
     "      a channel scene from its state at T s (default 1; made once in build/bench/), 3 blocks of S s (default 0.02)\n"
     "  mps scene SCENE [--resolution DL] [--end-time T] [--cell-size H] [--method mps|foam]\n"
@@ -132,7 +133,7 @@ CLI::App* add_bench(CLI::App& app, BenchArgs& a) {
   cli::add_text(*c, "--steps", a.steps, "S", "closed scene: S steps a timed block (default: blocks of at least 1 s)");
   cli::add_text(*c, "--resolution", a.resolution, "DL", "channel scene: the particle spacing in m (default the scene's)");
   cli::add_text(*c, "--from", a.from, "T", "channel scene: timed from its state at T s (default 1; made once in build/bench/)");
-  cli::add_text(*c, "--span", a.span, "S", "channel scene: 3 timed blocks of S simulated s each (default 0.02)");
+  cli::add_text(*c, "--span", a.span, "S", "channel scene: 3 timed blocks of S simulated s each (default 0.02); closed: one block from rest to S s");
   add_threads(*c, a.threads, "T");
   return c;
 }
@@ -228,6 +229,26 @@ nlohmann::ordered_json bench_json(const mps::Scene& scene, int fluid, int walls,
   return j;
 }
 
+/// A closed scene from rest over `span` simulated seconds in one timed block: the flowing
+/// collapse, its neighbour lists rebuilt as the water moves (the stretch another code's dam
+/// break runs when it is timed from its start).
+nlohmann::ordered_json bench_flowing(const mps::Scene& scene, const std::string& path, mps::Solver& solver, double span, int threads) {
+  const auto start = std::chrono::steady_clock::now();
+  const std::clock_t cpu_start = std::clock();
+  long steps = 0;
+  while (solver.clock().t < span) {
+    if (auto f = solver.step()) throw std::runtime_error("error: " + path + ": bench: the run diverged: " + f->reason);
+    ++steps;
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  nlohmann::ordered_json j = bench_json(scene, solver.fluid().size(), solver.wall().size(), threads, steps, seconds, {seconds / steps},
+                                        solver.phase_times());
+  j["cpu_ns_per_particle_step"] = 1e9 * double(std::clock() - cpu_start) / CLOCKS_PER_SEC / steps / solver.fluid().size();
+  j["span"] = span;
+  j["steps_per_list_build"] = double(steps) / std::max(1L, solver.list_builds());
+  return j;
+}
+
 /// A closed scene (the dam break) scaled to `particles` fluid particles, its steps timed in blocks.
 nlohmann::ordered_json bench_scaled(const BenchArgs& args, const std::string& path, const mps::Scene& base, int threads) {
   const int particles = args.particles ? integer("--particles", *args.particles, 100, 100000000) : 40000;
@@ -240,6 +261,7 @@ nlohmann::ordered_json bench_scaled(const BenchArgs& args, const std::string& pa
   const mps::Scene scene = mps::read_scene_file(path, ov);
   mps::Solver solver(scene, mps::build_particles(scene));
 
+  if (args.span) return bench_flowing(scene, path, solver, number("--span", *args.span, 0), threads);
   {  // warm-up: caches, pages, the processor's clock; at least 10 steps and 1 s
     const auto start = std::chrono::steady_clock::now();
     for (int k = 0; k < 10 || std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() < 1.0; ++k)
@@ -353,8 +375,9 @@ int cmd_bench(const CLI::App& cmd, const BenchArgs& args) {
   const bool channel = base.inflow.has_value();
   if (channel && args.particles)
     throw UsageError("--particles", "only for a closed scene (a channel scene runs at its resolution; --resolution DL)");
-  if (!channel && (args.from || args.span || args.resolution))
-    throw UsageError("--from, --span, --resolution", "only for a channel scene (a closed one is scaled by --particles)");
+  if (!channel && (args.from || args.resolution))
+    throw UsageError("--from, --resolution", "only for a channel scene (a closed one is scaled by --particles)");
+  if (!channel && args.span && args.steps) throw UsageError("--span, --steps", "one of them for a closed scene");
   std::cout << (channel ? bench_channel(args, path, threads) : bench_scaled(args, path, base, threads)).dump() << std::endl;
   return 0;
 }

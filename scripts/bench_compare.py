@@ -18,9 +18,10 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from weirlab.cli import Parser  # noqa: E402
 
 
-def mps_bench(binary, particles, threads):
-    """The JSON line of `BINARY bench --particles N --threads T`."""
-    out = subprocess.run([binary, "bench", "--particles", str(particles), "--threads", str(threads)],
+def mps_bench(binary, particles, threads, span=None):
+    """The JSON line of `BINARY bench --particles N --threads T [--span S]`."""
+    extra = ["--span", repr(span)] if span else []
+    out = subprocess.run([binary, "bench", "--particles", str(particles), "--threads", str(threads)] + extra,
                          check=True, capture_output=True, text=True).stdout
     return json.loads(out.strip().splitlines()[-1])
 

@@ -6,6 +6,7 @@ find_package(GTest REQUIRED)
 # Unit tests: operators, neighbours, scene errors, free surface, restart.
 add_executable(unit_tests
   test_weight_function.cpp
+  test_equation_of_state.cpp
   test_operators.cpp
   test_neighbour_search.cpp
   test_verlet_lists.cpp

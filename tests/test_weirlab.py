@@ -205,6 +205,34 @@ class FoamRunSteps(unittest.TestCase):
         self.assertEqual(foam.restart_clock(0.0, 150.0, 50.0, 1000.0), (100.0, 900.0))
         self.assertEqual(foam.restart_clock(100.0, 40.0, 50.0, 1000.0), (100.0, 900.0))  # no log line after its start
 
+    def test_steady_at_end(self):
+        # the criterion at the series' last time: 5 s means 0.5 mm apart at most, two windows long
+        rising = [(0.1 * k, 0.160 + 0.001 * 0.1 * k) for k in range(1, 121)]  # 1 mm/s: 5 mm between windows
+        settled = [(t, 0.170 + 0.0001 * ((k % 2) - 0.5)) for k, (t, _) in enumerate(rising)]  # a 0.1 mm wobble
+        self.assertFalse(foam.steady_at_end(rising, 5.0, 0.0005))
+        self.assertTrue(foam.steady_at_end(settled, 5.0, 0.0005))
+        self.assertFalse(foam.steady_at_end(settled[:95], 5.0, 0.0005))  # 9.5 s: less than two windows
+
+    def write_run(self, series, q_in_deviation, stop_when_steady=True):
+        d = tempfile.mkdtemp()
+        files.write_json(os.path.join(d, "scene.json"), {"time": {"stop_when_steady": stop_when_steady},
+                                                         "steady_state": {"window": 5.0, "drift": 0.0005}})
+        files.write_json(os.path.join(d, "hydraulics.json"), {"q_in_deviation": q_in_deviation})
+        files.write_text(os.path.join(d, "probes.csv"), "t,q_in,upstream_depth\n" +
+                         "".join("%g,0.05,%.6f\n" % (t, h) for t, h in series))
+        return d
+
+    def test_steady_stop(self):
+        settled = [(0.1 * k, 0.170 + 0.0001 * ((k % 2) - 0.5)) for k in range(1, 121)]
+        self.assertTrue(foam.steady_stop(self.write_run(settled, 0.002))[0])
+        # the level settled but the inlet still delivers 1.2% too much water: go on
+        stop, why = foam.steady_stop(self.write_run(settled, 0.012))
+        self.assertFalse(stop)
+        self.assertIn("+1.20% of q", why)
+        self.assertFalse(foam.steady_stop(self.write_run(settled, 0.002, stop_when_steady=False))[0])
+        drifting = [(t, 0.160 + 0.001 * t) for t, _ in settled]
+        self.assertFalse(foam.steady_stop(self.write_run(drifting, 0.0))[0])
+
     def test_command_line(self):
         d = tempfile.mkdtemp()
         path = os.path.join(d, "scene.json")

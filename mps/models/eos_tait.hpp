@@ -16,8 +16,17 @@ struct TaitEos {
   Real rho0, c0, gamma, n0;
   bool clip_negative = true;
   Real operator()(Real n) const {
-    const Real p = rho0 * c0 * c0 / gamma * (std::pow(n / n0, gamma) - 1);
+    const Real p = rho0 * c0 * c0 / gamma * (power(n / n0) - 1);
     return clip_negative && p < 0 ? Real(0) : p;
+  }
+  /// x^gamma; a whole gamma (7, the usual) by binary powering, without pow's cost.
+  Real power(Real x) const {
+    const int k = static_cast<int>(gamma);
+    if (k != gamma || k < 1 || k > 16) return std::pow(x, gamma);
+    Real r = 1;
+    for (int e = k; e > 0; e >>= 1, x *= x)
+      if (e & 1) r *= x;
+    return r;
   }
 };
 

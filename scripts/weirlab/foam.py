@@ -12,12 +12,23 @@
   stage END SNAPSHOT K N T0  the end of stage K of N and its write interval: the largest that
                              divides the stage from T0 and is at most SNAPSHOT (so it writes its end)
   corrections FILE           the stages inflow_correction.json holds (0 when there is none)
+  steady OUT                 "stop: WHY" when the run in OUT stops here, else "continue: WHY": it
+                             stops when its scene sets time.stop_when_steady, the upstream depth
+                             of OUT/probes.csv meets the steady criterion at its last time and the
+                             water delivered over the last window (OUT/hydraulics.json q_in) is
+                             within 0.5% of q
 """
 import json
 import math
+import os
 import sys
 
+from weirlab import readers
 from weirlab.cli import Parser
+
+# The delivered water a steady VOF run needs: within 0.5% of q. By the weir equation (h ~ q^(2/3))
+# the head changes by 2/3 of that, 0.3 mm on the weir's 0.094 m: less than the criterion's drift.
+DELIVERED_TOLERANCE = 0.005
 
 
 def json_get(path, keys):
@@ -52,6 +63,37 @@ def corrections(path):
         return 0
 
 
+def steady_at_end(series, window, drift):
+    """The steady criterion (docs/method.md, "Samples and steadiness") at the last time of
+    series [(t, upstream depth)]: the mean over the last window differs from the mean over the
+    window before by less than drift."""
+    if not series or series[-1][0] < series[0][0] + 2 * window - 1e-9:
+        return False
+    t_end = series[-1][0]
+    a = [d for t, d in series if t_end - window < t <= t_end]
+    b = [d for t, d in series if t_end - 2 * window < t <= t_end - window]
+    return bool(a and b) and abs(sum(a) / len(a) - sum(b) / len(b)) < drift
+
+
+def steady_stop(out):
+    """(stop, why) for the VOF run in out at the end of an inflow-correction stage."""
+    scene_file = os.path.join(out, "scene.json")
+    scene = readers.read_json(scene_file)
+    if not scene.get("time", {}).get("stop_when_steady"):
+        return False, "the scene does not set time.stop_when_steady"
+    window, drift = readers.steady_window(scene, scene_file)
+    probes = os.path.join(out, "probes.csv")
+    series = [(float(r["t"]), float(r["upstream_depth"])) for r in readers.csv_dicts(probes)
+              if r.get("upstream_depth") not in (None, "", "nan") and not math.isnan(float(r["upstream_depth"]))]
+    if not steady_at_end(series, window, drift):
+        return False, "the upstream depth is not steady at t = %g s" % (series[-1][0] if series else 0)
+    dev = readers.read_json(os.path.join(out, "hydraulics.json")).get("q_in_deviation")
+    if dev is None or abs(dev) >= DELIVERED_TOLERANCE:
+        return False, "the water delivered over the last %g s is %s of q (needs within %g%%)" % (
+            window, "unknown" if dev is None else "%+.2f%%" % (100 * dev), 100 * DELIVERED_TOLERANCE)
+    return True, "stopped at steady state (t = %g s; delivered water %+.2f%% of q)" % (series[-1][0], 100 * dev)
+
+
 def main(argv):
     ap = Parser(__doc__, prog="python3 -m weirlab.foam")
     sub = ap.add_subparsers(dest="command", required=True, metavar="COMMAND")
@@ -74,6 +116,8 @@ def main(argv):
     p.add_argument("t0", type=float)
     p = sub.add_parser("corrections", help="the stages inflow_correction.json holds")
     p.add_argument("file")
+    p = sub.add_parser("steady", help="whether the run in OUT stops at this stage's end (steady)")
+    p.add_argument("out")
     a = ap.parse(argv)
     if a.command == "has":
         return 0 if a.key in json.load(open(a.file)) else 1
@@ -87,6 +131,9 @@ def main(argv):
         print("%.10g %.10g" % stage(a.end, a.snapshot, a.k, a.n, a.t0))
     elif a.command == "corrections":
         print(corrections(a.file))
+    elif a.command == "steady":
+        stop, why = steady_stop(a.out)
+        print(("stop: " if stop else "continue: ") + why)
     return 0
 
 
