@@ -37,6 +37,13 @@ PY
 expect_error "more memory than the machine has" "^error: $work/huge.json: mps.resolution: a run that fits the memory available, .* GB \(/proc/meminfo MemAvailable\), got an estimate of" \
   "$mps" run "$work/huge.json" --out "$work/x" --resolution 5e-6
 check "the memory guard wrote nothing" test ! -e "$work/x"
+# the closed bench over the flowing collapse: one block from rest to --span, lists rebuilt as it flows
+check "mps bench --span times one block from rest" /usr/bin/python3 -c '
+import json, subprocess, sys
+j = json.loads(subprocess.run([sys.argv[1], "bench", "--particles", "400", "--span", "0.02", "--threads", "1"],
+                              capture_output=True, check=True).stdout.splitlines()[-1])
+sys.exit(0 if j["span"] == 0.02 and j["blocks"] == 1 and j["steps"] > 100 and 1 < j["steps_per_list_build"] < j["steps"] else 1)' "$mps"
+expect_error "bench --span with --steps" "^error: \(command line\): --span, --steps: one of them" "$mps" bench --span 0.1 --steps 3
 
 # a short run: the outputs of the contract
 "$mps" run "$src/scenes/dam_break.json" --out "$work/run" --resolution 0.00381 --end-time 0.02 >/dev/null 2>&1
