@@ -5,7 +5,11 @@ usage: scripts/bench_table.py [FILE ...]
 
 Prints one throughput table (a row per bench) and, for every bench, its phase table: the
 wall seconds and share of each phase of the step and of the run loop (mps/phase_times.hpp).
+When a bench was repeated (scripts/bench --rounds R: the sizes and thread counts interleaved in
+each round), also the median of each over its rounds, the spread of the one-thread medians over
+the sizes (flatness) and the two threads' speed-up over one at each size.
 """
+import statistics
 import json
 import os
 import sys
@@ -28,6 +32,28 @@ def throughput_table(benches):
         out.append(f"| {b.get('scene', 'dam_break')} | {b.get('scheme', 'weakly_compressible')} | {b['particles']} | {b['wall_and_ghost_particles']} | "
                    f"{b['threads']} | {b['steps']} | {b['particle_steps_per_s'] / 1e6:.2f} M | "
                    f"{b['ns_per_particle_step']:.0f} / {b['ns_per_particle_step_best']:.0f} |")
+    return "\n".join(out)
+
+
+def medians_table(benches):
+    """Medians over repeated benches of one scene, size and thread count; flatness and speed-up."""
+    runs = {}
+    for b in benches:
+        runs.setdefault((b.get("scene", "dam_break"), b["particles"], b["threads"]), []).append(b["ns_per_particle_step"])
+    if all(len(v) < 2 for v in runs.values()):
+        return None
+    med = {k: statistics.median(v) for k, v in runs.items()}
+    out = ["| scene | fluid particles | threads | rounds | ns per particle-step, each round | median |", "|---|---|---|---|---|---|"]
+    for (scene, n, t), v in sorted(runs.items()):
+        out.append(f"| {scene} | {n} | {t} | {len(v)} | {', '.join(f'{x:.0f}' for x in v)} | {med[(scene, n, t)]:.0f} |")
+    one = {n: m for (scene, n, t), m in med.items() if scene == "dam_break" and t == 1}
+    if len(one) > 1:
+        out.append("")
+        out.append(f"one thread over the sizes: {min(one.values()):.0f} to {max(one.values()):.0f} ns, "
+                   f"{100 * (max(one.values()) / min(one.values()) - 1):.0f}% apart")
+    for (scene, n, t), m in sorted(med.items()):
+        if t == 2 and (scene, n, 1) in med:
+            out.append(f"{scene} {n}: two threads {med[(scene, n, 1)] / m:.2f} times one")
     return "\n".join(out)
 
 
@@ -61,6 +87,10 @@ def main():
         sys.exit("error: (input): no `mps bench` JSON lines")
     print(throughput_table(benches))
     print()
+    medians = medians_table(benches)
+    if medians:
+        print(medians)
+        print()
     print("Per phase, ns per fluid particle-step (share of the step):")
     print()
     print(phase_table([b for b in benches if "phases" in b]))
