@@ -24,7 +24,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "scripts"))
-from weirlab import files, readers  # noqa: E402
+from weirlab import files, foam, readers  # noqa: E402
 from weirlab.cli import Parser  # noqa: E402
 
 
@@ -179,15 +179,7 @@ def main(case, out):
         # steady: the upstream depth's mean over the last window (5 s) differs from its mean over
         # the window before by less than the drift (0.5 mm): the mean level no longer drifts; a
         # seiche about it is reported as the range over the last window
-        steady_at = None
-        for (t, _) in series:
-            if t < series[0][0] + 2 * window:
-                continue
-            a = [d for (s, d) in series if t - window < s <= t]
-            b = [d for (s, d) in series if t - 2 * window < s <= t - window]
-            if a and b and abs(sum(a) / len(a) - sum(b) / len(b)) < drift:
-                steady_at = t
-                break
+        steady_at = next((t for (t, _) in series if foam.steady_at(series, t, window, drift)), None)
         t_end = series[-1][0] if series else 0.0
         last = [(t, v) for t, v in sorted(probes.items()) if t >= t_end - window]
 

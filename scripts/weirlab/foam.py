@@ -63,16 +63,20 @@ def corrections(path):
         return 0
 
 
-def steady_at_end(series, window, drift):
-    """The steady criterion (docs/method.md, "Samples and steadiness") at the last time of
-    series [(t, upstream depth)]: the mean over the last window differs from the mean over the
-    window before by less than drift."""
-    if not series or series[-1][0] < series[0][0] + 2 * window - 1e-9:
+def steady_at(series, t, window, drift):
+    """The steady criterion (docs/method.md, "Samples and steadiness") at time t of series
+    [(t, upstream depth)]: two windows into the series, the mean over (t - window, t] differs
+    from the mean over the window before by less than drift."""
+    if not series or t < series[0][0] + 2 * window:
         return False
-    t_end = series[-1][0]
-    a = [d for t, d in series if t_end - window < t <= t_end]
-    b = [d for t, d in series if t_end - 2 * window < t <= t_end - window]
+    a = [d for s, d in series if t - window < s <= t]
+    b = [d for s, d in series if t - 2 * window < s <= t - window]
     return bool(a and b) and abs(sum(a) / len(a) - sum(b) / len(b)) < drift
+
+
+def steady_at_end(series, window, drift):
+    """The steady criterion at the last time of series."""
+    return bool(series) and steady_at(series, series[-1][0], window, drift)
 
 
 def steady_stop(out):
