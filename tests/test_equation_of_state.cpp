@@ -13,7 +13,7 @@ namespace {
 
 TEST(TaitEquationOfState, NoPressureAtRestAndTheSoundSpeedAsItsSlope) {
   const TaitEos eos{998.2, 20.0, 7, 6.0};
-  EXPECT_EQ(eos(6.0), 0.0);
+  EXPECT_DOUBLE_EQ(eos(6.0), 0.0);
   // dp/drho = dp/dn n0/rho0 = c0^2 at n = n0 (central difference, O(h^2) = 1e-12 relative)
   const TaitEos unclipped{998.2, 20.0, 7, 6.0, false};
   const double h = 1e-6 * 6.0;
@@ -32,7 +32,7 @@ TEST(TaitEquationOfState, FollowsTheTaitCurveForAWholeAndAFractionalGamma) {
 }
 
 TEST(TaitEquationOfState, SustainsNoTensionWhenClipped) {
-  EXPECT_EQ((TaitEos{1000.0, 15.0, 7, 4.0, true})(3.9), 0.0);
+  EXPECT_DOUBLE_EQ((TaitEos{1000.0, 15.0, 7, 4.0, true})(3.9), 0.0);
   EXPECT_LT((TaitEos{1000.0, 15.0, 7, 4.0, false})(3.9), 0.0);
 }
 
