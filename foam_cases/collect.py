@@ -9,7 +9,8 @@ atomically, all SI, pressure gauge in Pa):
   OUT_DIR/surface.csv     t, x, eta            water-surface elevation (y = 0 on the bed) at each station
   OUT_DIR/sections.csv    t, x, y, alpha, u, v, p
   OUT_DIR/probes.csv      t, then upstream_depth, q_in, q_out (a channel) or front_x,
-                          column_height (the scene's observer lines): one row per probe time
+                          column_height (the scene's observer lines), and p0.. (the pressure
+                          gauges: p of the cell holding each): one row per probe time
   OUT_DIR/hydraulics.json steady upstream depth, when it became steady, delivered discharge,
                           downstream depth (a channel only)
 
@@ -153,6 +154,16 @@ def main(case, out):
                 water = (rho_phi - rho_a * phi) / (rho_w - rho_a)   # m^3/s through the slab
                 q = water / b * (-1 if patch == "inlet" else 1)       # m^2/s, positive downstream
                 probes.setdefault(r[0], {})[col] = q
+    starts = times(os.path.join(pp, "pressure_points"))  # OpenFOAM's probes: t, then p at each gauge
+    for k, (t0, name) in enumerate(starts):
+        path = os.path.join(pp, "pressure_points", name, "p")
+        if not os.path.exists(path):
+            continue
+        t_next = starts[k + 1][0] if k + 1 < len(starts) else float("inf")
+        for r in read_xy(path):
+            if r[0] <= t_next + 1e-12:
+                for j, v in enumerate(r[1:]):
+                    probes.setdefault(r[0], {})["p%d" % j] = v
     for name, seg in plan["segments"].items():
         col = {"surge_front": "front_x", "column_height": "column_height"}[name]
         pts = seg["points"]
@@ -168,7 +179,9 @@ def main(case, out):
             if c:
                 probes.setdefault(t, {})[col] = c[axis]
     if probes:
-        cols = sorted({c for v in probes.values() for c in v})
+        # names in order, gauges by number (p2 before p10)
+        cols = sorted({c for v in probes.values() for c in v},
+                      key=lambda c: (c.rstrip("0123456789"), int(c[len(c.rstrip("0123456789")):] or -1)))
         rows = [[t] + [probes[t].get(c, float("nan")) for c in cols] for t in sorted(probes)]
         # keep the probe times of the sets (the flux file writes at the same interval)
         write_csv(os.path.join(out, "probes.csv"), ["t"] + cols, rows)

@@ -186,6 +186,17 @@ def vertical_line(scene, x, dy):
     return xs, bed, [y0 + (y1 - y0) * k / (n - 1) for k in range(n)]
 
 
+def off_walls(scene, point, gap=1e-5):
+    """The point, moved `gap` out of any wall box it lies in or on, across the nearest face."""
+    x, y = point
+    for w in scene["walls"]:
+        (x0, y0), (x1, y1) = w["min"], w["max"]
+        if x0 <= x <= x1 and y0 <= y <= y1:
+            faces = [(x - x0, (x0 - gap, y)), (x1 - x, (x1 + gap, y)), (y - y0, (x, y0 - gap)), (y1 - y, (x, y1 + gap))]
+            x, y = min(faces)[1]
+    return [x, y]
+
+
 def sampling_plan(scene, thickness):
     """What to sample (lines of points, by purpose), written to sampling.json for collect.py."""
     foam = scene["foam"]
@@ -206,6 +217,8 @@ def sampling_plan(scene, thickness):
     for x in sa.get("sections", []):
         xs, bed, ys = vertical_line(scene, x, dy)
         plan["sections"].append({"x": x, "x_sampled": xs, "bed": bed, "y": ys})
+    # the pressure gauges: a gauge on a wall's face is moved 1e-5 m off it, into the cell beside it
+    plan["pressure_points"] = [off_walls(scene, p) for p in scene.get("observers", {}).get("pressure", {}).get("points", [])]
     for name, seg in scene.get("observers", {}).items():
         if name not in ("surge_front", "column_height"):
             continue
@@ -247,6 +260,18 @@ def function_objects(scene, plan, patches):
         out += cloud("sections", pts, ["alpha.water", "U", "p", "p_rgh"])
     for name, seg in plan["segments"].items():
         out += cloud(name, [tuple(p) for p in seg["points"]], ["alpha.water"])
+    if plan["pressure_points"]:
+        # p of the cell holding each gauge (OpenFOAM's probes), every probe interval
+        out += """    pressure_points
+    {
+        type            probes;
+        libs            (sampling);
+        writeControl    adjustableRunTime;
+        writeInterval   %s;
+        fields          (p);
+        probeLocations  ( %s );
+    }
+""" % (fmt(dt), " ".join("(%s %s %s)" % (fmt(x), fmt(y), fmt(z)) for x, y in plan["pressure_points"]))
     for p in ("inlet", "outlet"):
         if p in patches:
             # delivered discharge: total volume flux phi and mass flux rhoPhi; the water flux is

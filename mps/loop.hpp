@@ -3,6 +3,7 @@
 // restarted run repeats the uninterrupted one to the last bit). Operators are per-particle
 // functions of i and its neighbours; these helpers own the loop.
 #include <algorithm>
+#include <array>
 
 #include "mps/types.hpp"
 
@@ -21,6 +22,20 @@ Real max_over_particles(int n, F&& f) {
 #pragma omp parallel for schedule(static) reduction(max : m)
   for (int i = 0; i < n; ++i) m = std::max(m, f(i));
   return m;
+}
+
+/// The componentwise max over i of f(i), an array of K values (the max of 0 and them).
+template <std::size_t K, class F>
+std::array<Real, K> max_over_particles_each(int n, F&& f) {
+  Real m[K] = {};
+#pragma omp parallel for schedule(static) reduction(max : m[:K])
+  for (int i = 0; i < n; ++i) {
+    const std::array<Real, K> v = f(i);
+    for (std::size_t k = 0; k < K; ++k) m[k] = std::max(m[k], v[k]);
+  }
+  std::array<Real, K> out;
+  for (std::size_t k = 0; k < K; ++k) out[k] = m[k];
+  return out;
 }
 
 /// number of i with f(i) true.

@@ -101,4 +101,44 @@ void find_neighbours(const CellGrid& grid, const Real* xs, const Real* ys, const
   list.overflow = overflow;
 }
 
+void erase_from_lists(NeighbourList& list, const std::vector<int>* kept_targets, const int* new_source,
+                      NeighbourList& scratch) {
+  const int cap = list.capacity;
+  // one row: its entries renumbered, the erased sources dropped (in place when in == out)
+  auto renumber = [&](const int* in, int count, int* out) {
+    if (!new_source) {
+      if (in != out) std::copy(in, in + count, out);
+      return count;
+    }
+    int kept = 0;
+    for (int m = 0; m < count; ++m) {
+      const int j = new_source[in[m]];
+      out[kept] = j;
+      kept += j >= 0;
+    }
+    return kept;
+  };
+  if (!kept_targets) {
+    const int n = static_cast<int>(list.count.size());
+#pragma omp parallel for schedule(static)
+    for (int i = 0; i < n; ++i) {
+      int* row = list.index.data() + static_cast<std::size_t>(i) * cap;
+      list.count[i] = renumber(row, list.count[i], row);
+    }
+    return;
+  }
+  const int n = static_cast<int>(kept_targets->size());
+  scratch.capacity = cap;
+  scratch.count.resize(list.count.size());  // the list's capacity of targets, rows past n unused
+  scratch.index.resize(list.index.size());
+#pragma omp parallel for schedule(static)
+  for (int k = 0; k < n; ++k) {
+    const int o = (*kept_targets)[k];
+    scratch.count[k] = renumber(list.index.data() + static_cast<std::size_t>(o) * cap, list.count[o],
+                                scratch.index.data() + static_cast<std::size_t>(k) * cap);
+  }
+  list.count.swap(scratch.count);
+  list.index.swap(scratch.index);
+}
+
 }  // namespace mps

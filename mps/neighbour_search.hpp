@@ -73,6 +73,14 @@ void find_neighbours(const CellGrid& grid, const Real* xs, const Real* ys, const
                      const Real* yt, int n_targets, const std::uint8_t* active, Real radius,
                      bool same_set, NeighbourList& list);
 
+/// The lists after points were erased from their sets, the others keeping their order
+/// (FluidParticles::erase): row k becomes the row of target `kept_targets[k]` (all rows stay when
+/// it is null), and source j becomes `new_source[j]`, dropped where that is -1 (the sources stay
+/// when it is null). The entries keep their order, so the lists equal those a build at the same
+/// positions would make of the remaining points. `scratch` is reused storage.
+void erase_from_lists(NeighbourList& list, const std::vector<int>* kept_targets, const int* new_source,
+                      NeighbourList& scratch);
+
 /// Reorders `a` into the grid order: a_new[k] = a_old[order[k]]. `scratch` is reused storage.
 template <class T>
 void apply_order(std::vector<T>& a, const std::vector<int>& order, std::vector<T>& scratch) {

@@ -2,6 +2,7 @@
 // Particle sets in structure-of-arrays form. Fluid particles move; wall and ghost particles are
 // their own set (after SPHinXsys's Contact<Wall>): fixed, binned once, with their own relations.
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "mps/types.hpp"
@@ -16,8 +17,8 @@ struct FluidParticles {
   // derived each step
   std::vector<Real> p, n;
   std::vector<std::uint8_t> free_surface;
-  // the positions the neighbour lists were built at (solver.hpp: a list holds on while every
-  // particle stays within half the skin of them)
+  // the positions the neighbour lists were built at (solver.hpp: the lists hold while no two
+  // particles have moved the skin relative to each other since)
   std::vector<Real> x_listed, y_listed;
   // accelerations: the explicit part without gravity (viscous + turbulent, held over the steps
   // of models/viscous_hold.hpp) and the pressure part (scratch of each step)
@@ -48,14 +49,15 @@ struct FluidParticles {
   long layout_changes = 0;
   /// Particles appended since the set was made (they carry no held explicit acceleration).
   long appends = 0;
-  /// Removes particle i (the last particle takes its place).
-  void remove(int i) {
+  /// Removes the particles `erased` (ascending indices), the others keeping their order: a set
+  /// in the neighbour lists' cell order stays in it (erase_from_lists in neighbour_search.hpp).
+  void erase(std::span<const int> erased) {
+    if (erased.empty()) return;
     ++layout_changes;
-    const int last = size() - 1;
-    for_each_real([&](std::vector<Real>& a) { a[i] = a[last]; a.pop_back(); });
-    id[i] = id[last]; id.pop_back();
-    role[i] = role[last]; role.pop_back();
-    free_surface[i] = free_surface[last]; free_surface.pop_back();
+    for_each_real([&](std::vector<Real>& a) { erase_sorted_(a, erased); });
+    erase_sorted_(id, erased);
+    erase_sorted_(role, erased);
+    erase_sorted_(free_surface, erased);
   }
   void append(Real x_, Real y_, Real u_, Real v_, std::int32_t id_, Role role_) {
     ++layout_changes;
@@ -68,6 +70,15 @@ struct FluidParticles {
   }
 
  private:
+  template <class T>
+  static void erase_sorted_(std::vector<T>& a, std::span<const int> erased) {
+    std::size_t w = erased[0];
+    for (std::size_t k = 0; k < erased.size(); ++k) {
+      const std::size_t next = k + 1 < erased.size() ? std::size_t(erased[k + 1]) : a.size();
+      for (std::size_t r = erased[k] + 1; r < next; ++r) a[w++] = a[r];
+    }
+    a.resize(w);
+  }
   template <class F>
   void for_each_real(F&& f) {
     for (auto* a : {&x, &y, &u, &v, &p, &n, &x_listed, &y_listed, &ax_explicit, &ay_explicit, &ax_pressure, &ay_pressure, &x_held, &y_held})

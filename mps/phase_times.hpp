@@ -8,10 +8,10 @@
 namespace mps {
 
 enum class Phase : int {
-  neighbours,       // 1  cell-linked list, reorder, neighbour lists
+  neighbours,       // 1  whether the lists hold; cell-linked list, reorder, neighbour lists
   explicit_forces,  // 2  viscosity, SPS, gravity -> u*, x*
-  number_density,   // 3a n*
-  pressure,         // 3b-c free surface, equation of state or the Poisson solve
+  number_density,   // 3  n*, free surface
+  pressure,         // 3  equation of state or the Poisson solve
   gradient,         // 4  pressure gradient -> u^{n+1}, x^{n+1}
   collisions,       // 4b collisions, settling
   open_boundaries,  // 5  inflow, outflow, storage pool

@@ -120,7 +120,7 @@ std::vector<SceneKey> flow_keys() {
            block("observers.column_height", "y of the 0.5 crossing along a vertical line"),
            point("observers.column_height.from", any_number, "m", "the line's wet end"),
            point("observers.column_height.to", any_number, "m", "the line's dry end"),
-           block("observers.pressure", "gauge pressures (Shepard-interpolated from the particles)"),
+           block("observers.pressure", "gauge pressures (Shepard-interpolated from the particles; 0 where no water lies within re)"),
            list("observers.pressure.points", "[x, y] of each gauge (m, inside the domain)"),
            block("observers.kinematics", "the largest speed and the kinetic energy ({})"),
        })

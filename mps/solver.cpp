@@ -55,6 +55,8 @@ Solver::Solver(const Scene& scene, InitialParticles particles, const Models& mod
     scratch_r_.reserve(total_particles_);
     scratch_i_.reserve(total_particles_);
     scratch_u8_.reserve(total_particles_);
+    kept_.reserve(total_particles_);
+    new_index_.reserve(total_particles_);
     const Real B = scene.open_boundary_width(), rho_g = scene.fluid.density * std::hypot(scene.gravity.x, scene.gravity.y);
     // The open sections on the lattice mid-lines beside the first and last fluid columns
     // (geometry.hpp, lattice_box), so the buffer columns continue the fluid lattice DL apart.
@@ -126,6 +128,7 @@ void Solver::find_neighbours_(bool at_listed) {
     f.x_listed.assign(f.x.begin(), f.x.end());
     f.y_listed.assign(f.y.begin(), f.y.end());
   }
+  listed_centre_ = {0, 0};
   fluid_grid_.bin(f.x_listed.data(), f.y_listed.data(), nf);
   const auto& order = fluid_grid_.order();
   reorder_(order, f.x, f.y, f.x_listed, f.y_listed, f.u, f.v, f.p, f.n, f.id, f.free_surface, f.role, f.ax_explicit, f.ay_explicit, f.x_held,
@@ -142,13 +145,24 @@ void Solver::find_neighbours_(bool at_listed) {
   listed_layout_ = f.layout_changes;
 }
 
-// A pair left out of the lists was re + skin apart; it stays beyond re while each particle moves
-// less than skin/2 from x_listed. The lists hold for this step if the particles are that close at
+// A pair left out of the lists was re + skin apart at x_listed; with d = x - x_listed it stays
+// beyond re while |d_i - d_j| < skin. For any c, |d_i - d_j| <= 2 max_k |d_k - c|, the walls'
+// d = 0 among the d_k; c is the centre of the box of the d (with 0), so a flow that moves as a
+// whole moves none of its pairs. The lists hold for this step if max |d - c| is under skin/2 at
 // x^n with room for the step's move to x* and x^{n+1}: twice the larger of the last step's move and
-// dt |u|_max. The move is measured at x* and x^{n+1} (max_listed_displacement_, a health check).
-bool Solver::lists_hold_() const {
+// dt |u|_max. It is measured at x* and x^{n+1} (max_listed_displacement_, a health check).
+bool Solver::lists_hold_() {
+  const FluidParticles& f = fluid_;
+  const auto m = max_over_particles_each<6>(f.size(), [&](int i) {
+    const Real dx = f.x[i] - f.x_listed[i], dy = f.y[i] - f.y_listed[i];
+    const Real hx = f.x[i] - f.x_held[i], hy = f.y[i] - f.y_held[i];
+    return std::array<Real, 6>{dx, -dx, dy, -dy, f.u[i] * f.u[i] + f.v[i] * f.v[i], hx * hx + hy * hy};
+  });
+  speed_n_ = std::sqrt(m[4]);
+  held_displacement_n_ = std::sqrt(m[5]);
   if (!lists_held()) return false;
-  const Real move = std::max(max_step_displacement_, clock_.dt * max_speed());
+  listed_centre_ = {0.5 * (m[0] - m[1]), 0.5 * (m[2] - m[3])};
+  const Real move = std::max(max_step_displacement_, clock_.dt * speed_n_);
   return listed_displacement_() + 2 * move < 0.5 * skin_;
 }
 
@@ -168,23 +182,26 @@ void Solver::weigh_pairs_(const W& w, int i) {
 void Solver::explicit_forces_(StepContext& c, Real dt) {
   FluidParticles& f = fluid_;
   const Vec2 g = c.g;
-  const Real move = std::max(max_step_displacement_, dt * max_speed());
+  const Real move = std::max(max_step_displacement_, dt * speed_n_);
   const bool held = hold_.valid && held_appends_ == f.appends;
-  if (!held || hold_.due(held_displacement(), move, dt)) {
+  if (!held || hold_.due(held_displacement_n_, move, dt)) {
     evaluate_explicit_forces_(c);
     held_appends_ = f.appends;
   }
   hold_.advance(dt);
-  max_step_displacement_ = max_over_particles(f.size(), [&](int i) {
-    if (f.role[i]) return Real(0);  // buffer particles: moved by their boundary (step 5)
-    f.u[i] += dt * (f.ax_explicit[i] + g.x);
-    f.v[i] += dt * (f.ay_explicit[i] + g.y);
-    f.x[i] += dt * f.u[i];
-    f.y[i] += dt * f.v[i];
-    return f.u[i] * f.u[i] + f.v[i] * f.v[i];
+  const Vec2 cl = listed_centre_;
+  const auto m = max_over_particles_each<2>(f.size(), [&](int i) {
+    if (!f.role[i]) {  // buffer particles: moved by their boundary (step 5)
+      f.u[i] += dt * (f.ax_explicit[i] + g.x);
+      f.v[i] += dt * (f.ay_explicit[i] + g.y);
+      f.x[i] += dt * f.u[i];
+      f.y[i] += dt * f.v[i];
+    }
+    const Real dx = f.x[i] - f.x_listed[i] - cl.x, dy = f.y[i] - f.y_listed[i] - cl.y;
+    return std::array<Real, 2>{f.role[i] ? Real(0) : f.u[i] * f.u[i] + f.v[i] * f.v[i], dx * dx + dy * dy};
   });
-  max_step_displacement_ = dt * std::sqrt(max_step_displacement_);
-  max_listed_displacement_ = listed_displacement_();
+  max_step_displacement_ = dt * std::sqrt(m[0]);
+  max_listed_displacement_ = std::sqrt(std::max(m[1], cl.x * cl.x + cl.y * cl.y));
 }
 
 void Solver::evaluate_explicit_forces_(StepContext& c) {
@@ -228,13 +245,23 @@ Real Solver::displacement_from_(const std::vector<Real>& x_ref, const std::vecto
 
 Real Solver::held_displacement() const { return displacement_from_(fluid_.x_held, fluid_.y_held); }
 
-Real Solver::listed_displacement_() const { return displacement_from_(fluid_.x_listed, fluid_.y_listed); }
+Real Solver::listed_displacement_() const {
+  const FluidParticles& f = fluid_;
+  const Vec2 c = listed_centre_;
+  const Real d2 = max_over_particles(f.size(), [&](int i) {
+    const Real dx = f.x[i] - f.x_listed[i] - c.x, dy = f.y[i] - f.y_listed[i] - c.y;
+    return dx * dx + dy * dy;
+  });
+  return std::sqrt(std::max(d2, c.x * c.x + c.y * c.y));
+}
 
-// 3a. Number density at x*: fluid from fluid and walls; walls from fluid plus their static part.
+// 3. Number density at x*: fluid from fluid and walls; walls from fluid plus their static part;
+//    then the free surface, n* <= beta n0, of fluid and wall particles.
 //     The pair weights at x* are computed here and read again up to the pressure gradient.
 void Solver::number_density_(StepContext& c) {
   FluidParticles& f = fluid_;
   const bool walls = c.walls();
+  const Real n0 = lattice_.n0, beta = scene_.mps.beta;
   ff_weights_.set_near_distance(near_distance_);  // the collision model's candidates at x*
   fw_weights_.set_near_distance(near_distance_);
   std::visit([&](const auto& w) {
@@ -243,39 +270,39 @@ void Solver::number_density_(StepContext& c) {
       Real n = number_density(c.fluid_pairs(i));
       if (walls) n += number_density(c.wall_pairs(i));
       f.n[i] = n;
+      f.free_surface[i] = on_free_surface(n, beta, n0);
     });
     for_each_particle(wall_.size(), [&](int k) {
-      wall_.n[k] = wall_.n_static[k] +
-                   (wall_.is_wall[k] ? number_density_sum(w, wall_.x[k], wall_.y[k], f.x.data(), f.y.data(), wf_.of(k)) : Real(0));
+      if (!wall_.is_wall[k]) {
+        wall_.n[k] = wall_.n_static[k];
+        return;
+      }
+      wall_.n[k] = wall_.n_static[k] + number_density_sum(w, wall_.x[k], wall_.y[k], f.x.data(), f.y.data(), wf_.of(k));
+      wall_.free_surface[k] = on_free_surface(wall_.n[k], beta, n0);
     });
   }, weight_);
-}
-
-// 3b. The free surface: n* <= beta n0, of fluid and wall particles.
-void Solver::mark_free_surface_() {
-  const Real n0 = lattice_.n0, beta = scene_.mps.beta;
-  FluidParticles& f = fluid_;
-  for_each_particle(f.size(), [&](int i) { f.free_surface[i] = on_free_surface(f.n[i], beta, n0); });
-  for_each_particle(wall_.size(), [&](int k) {
-    if (wall_.is_wall[k]) wall_.free_surface[k] = on_free_surface(wall_.n[k], beta, n0);
-  });
 }
 
 // 4. The scheme's pressure gradient at x*: u^{n+1} = u* - dt/rho0 grad p, x^{n+1} = x^n + dt u^{n+1}.
 void Solver::pressure_gradient_(StepContext& c, Real dt) {
   FluidParticles& f = fluid_;
   scheme_->pressure_gradient(c);
-  max_accel_ = max_over_particles(f.size(), [&](int i) {
-    if (f.role[i]) return Real(0);
-    f.u[i] += dt * f.ax_pressure[i];
-    f.v[i] += dt * f.ay_pressure[i];
-    f.x[i] += dt * dt * f.ax_pressure[i];
-    f.y[i] += dt * dt * f.ay_pressure[i];
-    const Real ax = f.ax_explicit[i] + c.g.x + f.ax_pressure[i], ay = f.ay_explicit[i] + c.g.y + f.ay_pressure[i];
-    return ax * ax + ay * ay;
+  const Vec2 cl = listed_centre_;
+  const auto m = max_over_particles_each<2>(f.size(), [&](int i) {
+    Real a2 = 0;
+    if (!f.role[i]) {
+      f.u[i] += dt * f.ax_pressure[i];
+      f.v[i] += dt * f.ay_pressure[i];
+      f.x[i] += dt * dt * f.ax_pressure[i];
+      f.y[i] += dt * dt * f.ay_pressure[i];
+      const Real ax = f.ax_explicit[i] + c.g.x + f.ax_pressure[i], ay = f.ay_explicit[i] + c.g.y + f.ay_pressure[i];
+      a2 = ax * ax + ay * ay;
+    }
+    const Real dx = f.x[i] - f.x_listed[i] - cl.x, dy = f.y[i] - f.y_listed[i] - cl.y;
+    return std::array<Real, 2>{a2, dx * dx + dy * dy};
   });
-  max_accel_ = std::sqrt(max_accel_);
-  max_listed_displacement_ = std::max(max_listed_displacement_, listed_displacement_());
+  max_accel_ = std::sqrt(m[0]);
+  max_listed_displacement_ = std::max(max_listed_displacement_, std::sqrt(std::max(m[1], cl.x * cl.x + cl.y * cl.y)));
 }
 
 // Settling drag of the scene's start-up phase.
@@ -293,15 +320,41 @@ void Solver::settle_(Real dt) {
 //    From rest their velocities rise with the gravity ramp; a uniform start has them at full speed.
 void Solver::open_boundaries_(Real dt) {
   const Real ramp = scene_.inflow->uniform_start ? Real(1) : ramp_at_(clock_.t);
+  const bool held = lists_held();
   if (auto e = inflow_->step(fluid_, pool_, dt, ramp)) boundary_failure_ = e;
+  const bool appended = fluid_.layout_changes != listed_layout_;
+  const int before = fluid_.size();
   if (auto e = outflow_->step(fluid_, pool_, dt, ramp)) boundary_failure_ = e;
+  if (held && !appended && fluid_.size() < before) erase_from_lists_(outflow_->removed(), before);
+}
+
+// The particles the outfall removed leave the neighbour lists; the rest keep their order, so the
+// lists stay those a build at x_listed would make (a checkpoint's rebuild gives the same bits).
+// An appended particle is not in them: the next step builds them anew.
+void Solver::erase_from_lists_(const std::vector<int>& erased, int before) {
+  new_index_.resize(before);
+  kept_.clear();
+  for (int j = 0, e = 0, k = 0; j < before; ++j) {
+    const bool gone = e < static_cast<int>(erased.size()) && erased[e] == j;
+    new_index_[j] = gone ? -1 : k++;
+    if (gone) ++e;
+    else kept_.push_back(j);
+  }
+  erase_from_lists(ff_, &kept_, new_index_.data(), list_scratch_);
+  if (wall_.size() > 0) {
+    erase_from_lists(fw_, &kept_, nullptr, list_scratch_);
+    erase_from_lists(wf_, nullptr, new_index_.data(), list_scratch_);
+  }
+  listed_layout_ = fluid_.layout_changes;
 }
 
 // 6. dt = min( cfl DL / courant speed (the scheme's: c0 + u_max, or u_max), the viscosity's limit,
 // force sqrt(DL/max(|a|_max, |g|)), the scheme's own limit ), or the scene's fixed dt (checked
 // against that limit in step()).
 Real Solver::next_dt_() const {
-  return scene_.mps.fixed_dt ? *scene_.mps.fixed_dt : stable_dt_();
+  if (scene_.mps.fixed_dt) return *scene_.mps.fixed_dt;
+  // pressure gauges are read every probe interval, as a laboratory samples them: no longer steps
+  return stable_dt_();
 }
 
 Real Solver::stable_dt_() const {
@@ -332,7 +385,6 @@ void Solver::step_() {
   t.lap(Phase::explicit_forces);
   number_density_(c);            // 3
   t.lap(Phase::number_density);
-  mark_free_surface_();
   scheme_->pressure(c, dt);
   t.lap(Phase::pressure);
   pressure_gradient_(c, dt);     // 4
@@ -365,7 +417,7 @@ std::optional<HealthFailure> Solver::health_() const {
   }
   if (2 * max_listed_displacement_ > skin_) {
     std::snprintf(buf, sizeof buf,
-                  "a particle moved %.3g DL from where the neighbour lists were built (%.3g DL in its last step), more than half their skin (%.2g DL)",
+                  "the particles moved %.3g DL from where the neighbour lists were built, about a common shift (%.3g DL in the last step), more than half their skin (%.2g DL)",
                   max_listed_displacement_ / scene_.mps.DL, max_step_displacement_ / scene_.mps.DL, scene_.mps.skin_over_DL);
     return HealthFailure{buf};
   }
@@ -394,7 +446,6 @@ void Solver::refresh_diagnostics() {
   find_neighbours_(false);
   StepContext c = context_();
   number_density_(c);
-  mark_free_surface_();
   scheme_->refresh(c);
 }
 

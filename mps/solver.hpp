@@ -1,9 +1,9 @@
 #pragma once
 // The MPS time step (Shakibaeinia & Jin 2010; Xiao & Jin 2016), reading like the algorithm:
 //
-//   1. neighbour lists at x^n: Verlet lists of radius re + skin, kept while every particle stays
-//      within half the skin of where they were built, else rebuilt from a cell-linked list with
-//      the particles reordered by cell
+//   1. neighbour lists at x^n: Verlet lists of radius re + skin, kept while no two particles have
+//      moved the skin relative to one another since they were built, else rebuilt from a
+//      cell-linked list with the particles reordered by cell
 //   2. explicit forces: viscosity + turbulence + g -> u*, x* (the first two evaluated at x^n, or
 //      held from an earlier step: models/viscous_hold.hpp)
 //   3. number density n* -> free surface (n* <= beta n0) -> p by the pressure scheme (schemes/:
@@ -116,15 +116,15 @@ class Solver {
 
  private:
   void find_neighbours_(bool at_listed);
-  bool lists_hold_() const;
-  Real listed_displacement_() const;  // max |x - x_listed| over the fluid
+  void erase_from_lists_(const std::vector<int>& erased, int before);
+  bool lists_hold_();
+  Real listed_displacement_() const;  // max(|c|, max |x - x_listed - c|) over the fluid
   Real displacement_from_(const std::vector<Real>& x_ref, const std::vector<Real>& y_ref) const;
   StepContext context_();
   template <class W> void weigh_pairs_(const W& w, int i);
   void explicit_forces_(StepContext& c, Real dt);
   void evaluate_explicit_forces_(StepContext& c);  // a_visc + a_turb at x^n into ax_explicit, ay_explicit
   void number_density_(StepContext& c);
-  void mark_free_surface_();
   void pressure_gradient_(StepContext& c, Real dt);
   void settle_(Real dt);
   void open_boundaries_(Real dt);
@@ -164,7 +164,11 @@ class Solver {
   // the neighbour lists: built at x_listed, for the particle set of layout_changes = listed_layout_
   bool lists_current_ = false, resume_at_listed_ = false;
   long listed_layout_ = -1, list_builds_ = 0;
-  Real max_listed_displacement_ = 0;  // the largest |x - x_listed| at x* and x^{n+1} of this step
+  std::vector<int> kept_, new_index_;  // erase_from_lists_: old index of each kept particle, new of each old
+  NeighbourList list_scratch_;
+  Real speed_n_ = 0, held_displacement_n_ = 0;  // at x^n, from lists_hold_'s pass: |u|_max, max |x - x_held|
+  Vec2 listed_centre_{0, 0};          // c: the centre of the box of x - x_listed at x^n (with 0, the walls')
+  Real max_listed_displacement_ = 0;  // the largest listed_displacement_() at x* and x^{n+1} of this step
   // reorder scratch (reused every step), one per element type
   std::vector<Real> scratch_r_;
   std::vector<std::int32_t> scratch_i_;

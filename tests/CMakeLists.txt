@@ -90,6 +90,10 @@ set_tests_properties(foam PROPERTIES TIMEOUT 900 LABELS foam)
 add_test(NAME dam_break_methods COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/dam_break_methods_test.sh ${CMAKE_SOURCE_DIR} $<TARGET_FILE:mps_cli> ${CMAKE_BINARY_DIR}/test_tmp/dam_break_methods)
 set_tests_properties(dam_break_methods PROPERTIES TIMEOUT 900 LABELS foam ENVIRONMENT OMP_NUM_THREADS=1)
 
+# The dam break onto a wall: both methods' wall gauges recorded as a laboratory records them.
+add_test(NAME impact COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/impact_test.sh ${CMAKE_SOURCE_DIR} $<TARGET_FILE:mps_cli> ${CMAKE_BINARY_DIR}/test_tmp/impact)
+set_tests_properties(impact PROPERTIES TIMEOUT 900 LABELS foam ENVIRONMENT OMP_NUM_THREADS=1)
+
 # A campaign on a one-node SLURM cluster: submit, status, the dependent report, a cancelled run resumed.
 add_test(NAME slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test_tmp/slurm)
 set_tests_properties(slurm PROPERTIES TIMEOUT 2400 LABELS "foam;slurm")

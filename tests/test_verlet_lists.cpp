@@ -58,8 +58,10 @@ double builds_per_step(const Scene& scene, double until, long* layout_changes = 
   for (; s.clock().t < until; ++steps) {
     const auto e = s.step();
     EXPECT_FALSE(e.has_value()) << "step " << steps << ": " << e->reason;
-    // a step that added or removed particles leaves its lists to the next step, which rebuilds them
-    if (s.lists_held()) EXPECT_EQ(missing_pairs(s), 0) << "step " << steps;
+    // a step that appended particles leaves its lists to the next step, which rebuilds them
+    if (s.lists_held()) {
+      EXPECT_EQ(missing_pairs(s), 0) << "step " << steps;
+    }
     if (::testing::Test::HasFailure()) break;
   }
   const double rate = double(s.list_builds() - builds0) / steps;
@@ -75,13 +77,55 @@ TEST(VerletLists, HoldEveryPairWithinReInTheDamBreak) {
   EXPECT_GT(rate, 0.0);
 }
 
-// An open channel: the inflow adds particles and the outfall removes them; each change rebuilds.
+// An open channel: the inflow adds particles, which rebuilds the lists, and the outfall removes
+// them, which the lists survive (erase_from_lists).
 TEST(VerletLists, HoldEveryPairWithinReInAnOpenChannel) {
   long changes = 0;
   const double rate = builds_per_step(scene_of("tests/scenes/plain_channel.json", 0.02), 0.6, &changes);
   EXPECT_GT(changes, 10) << "the inflow released and the outfall took no particles: the test does not test them";
   EXPECT_GT(rate, 0.0);
   EXPECT_LE(rate, 1.0);
+}
+
+/// Writes a checkpoint of `a`, reads it into a new solver of the scene and steps both `steps`
+/// times: they must agree bit for bit.
+void expect_checkpoint_continues_bit_for_bit(const Scene& scene, Solver& a, const std::string& name, int steps) {
+  const std::string path = test::scratch_dir(name) + "/checkpoint.h5";
+  write_checkpoint(path, a, RunProgress{}, "h");
+  Solver b(scene, build_particles(scene));
+  read_checkpoint(path, b, "h");
+  for (int step = 0; step < steps; ++step) {
+    ASSERT_FALSE(a.step().has_value());
+    ASSERT_FALSE(b.step().has_value());
+  }
+  ASSERT_EQ(a.fluid().size(), b.fluid().size());
+  for (int i = 0; i < a.fluid().size(); ++i) {
+    ASSERT_EQ(a.fluid().x[i], b.fluid().x[i]) << i;
+    ASSERT_EQ(a.fluid().u[i], b.fluid().u[i]) << i;
+    ASSERT_EQ(a.fluid().p[i], b.fluid().p[i]) << i;
+  }
+}
+
+/// Steps `s` until a step has removed particles at the outfall and kept its lists; false if none
+/// did in `max_steps`.
+bool step_to_a_kept_removal(Solver& s, int max_steps) {
+  for (int k = 0; k < max_steps; ++k) {
+    const int n = s.fluid().size();
+    const long builds = s.list_builds(), layout = s.fluid().layout_changes;
+    EXPECT_FALSE(s.step().has_value());
+    if (s.fluid().size() < n && s.list_builds() == builds && s.fluid().layout_changes == layout + 1 && s.lists_held())
+      return true;
+  }
+  return false;
+}
+
+// The outfall takes particles out of kept lists; a checkpoint written just after continues bit
+// for bit (the restart rebuilds the lists at x_listed, which gives the same lists).
+TEST(VerletLists, ACheckpointAfterTheOutfallTookParticlesFromKeptListsContinuesBitForBit) {
+  const Scene scene = scene_of("tests/scenes/plain_channel.json", 0.02);
+  Solver a(scene, build_particles(scene));
+  ASSERT_TRUE(step_to_a_kept_removal(a, 20000)) << "no removal kept the lists";
+  expect_checkpoint_continues_bit_for_bit(scene, a, "verlet_outfall_checkpoint", 300);
 }
 
 // A checkpoint written while the lists are kept rebuilds them where they were built: the continued
@@ -93,20 +137,7 @@ TEST(VerletLists, ACheckpointWithKeptListsContinuesBitForBit) {
   for (; k < 1000 && !(a.lists_held() && a.list_builds() > 1 && a.fluid().x != a.fluid().x_listed); ++k)
     ASSERT_FALSE(a.step().has_value());
   ASSERT_LT(k, 1000) << "no step kept its lists";
-  const std::string path = test::scratch_dir("verlet_checkpoint") + "/checkpoint.h5";
-  write_checkpoint(path, a, RunProgress{}, "h");
-  Solver b(scene, build_particles(scene));
-  read_checkpoint(path, b, "h");
-  for (int step = 0; step < 100; ++step) {
-    ASSERT_FALSE(a.step().has_value());
-    ASSERT_FALSE(b.step().has_value());
-  }
-  ASSERT_EQ(a.fluid().size(), b.fluid().size());
-  for (int i = 0; i < a.fluid().size(); ++i) {
-    ASSERT_EQ(a.fluid().x[i], b.fluid().x[i]) << i;
-    ASSERT_EQ(a.fluid().u[i], b.fluid().u[i]) << i;
-    ASSERT_EQ(a.fluid().p[i], b.fluid().p[i]) << i;
-  }
+  expect_checkpoint_continues_bit_for_bit(scene, a, "verlet_checkpoint", 100);
 }
 
 }  // namespace

@@ -85,11 +85,8 @@ std::optional<std::string> Outflow::step(FluidParticles& f, StoragePool& pool, R
       if (f.x[i] > x_out_ + width_) leaving_.push_back(i);
     }
   }
-  // descending: the particle moved into a removed slot is never one still to be removed
-  for (auto it = leaving_.rbegin(); it != leaving_.rend(); ++it) {
-    pool.put(f.id[*it]);
-    f.remove(*it);
-  }
+  for (auto it = leaving_.rbegin(); it != leaving_.rend(); ++it) pool.put(f.id[*it]);
+  f.erase(leaving_);
   return std::nullopt;
 }
 

@@ -44,6 +44,8 @@ class Outflow {
   std::optional<std::string> fill(FluidParticles& f, StoragePool& pool);
   /// `ramp` (0..1) scales the buffer's velocity during the scene's start-up, as at the inflow.
   std::optional<std::string> step(FluidParticles& f, StoragePool& pool, Real dt, Real ramp = 1);
+  /// The indices (ascending, before their removal) of the particles the last step() removed.
+  const std::vector<int>& removed() const { return leaving_; }
   const OutflowState& state() const { return s_; }
   void set_state(const OutflowState& s) { s_ = s; }
 

@@ -44,7 +44,7 @@ std::vector<Real> Observers::sample(const Solver& solver) const {
     const CubicSpiky w{solver.re()};  // interpolation weight; any MPS weight would do
     for (const Vec2& P : o.pressure_points) {
       const ShepardSums sums = shepard_sums(f, w, P);
-      row.push_back(sums.w > 0 ? sums.p / sums.w : std::numeric_limits<Real>::quiet_NaN());
+      row.push_back(sums.w > 0 ? sums.p / sums.w : Real(0));  // no water within re: the air's gauge pressure
     }
   }
   if (o.kinematics) {
