@@ -108,6 +108,7 @@ class Reference:
         path = os.path.join(ref_dir, CASE)
         case = readers.read_json(path)
         self.H = case["geometry"]["column_height_m"]["value"]
+        self.g = case["fluid"]["g_m_per_s2"]["value"]  # the g of the experiment's t*
         self.gate_t_star = case["gate"]["removal_time_t_star"]["value"]
         self.scatter_t_star = case["impact_time_scatter"]["value_t_star"]["value"]
         self.sensors = {s["name"]: s["y_m"] for s in case["sensors"]["list"]}
@@ -233,12 +234,12 @@ def main(argv):
     args = ap.parse(argv)
     ref = Reference(args.reference)
     runs = [load_run(d, ref) for d in args.runs]
-    g = 9.81
-    out = {"runup_t_star": RUNUP, "impact_t_star": IMPACT, "runs": [], "experiment": {}, "pairs": []}
+    out = {"runup_t_star": RUNUP, "impact_t_star": IMPACT, "runs": [], "pairs": [],
+           "experiment": {"gate_removal_t_star": ref.gate_t_star, "impact_time_scatter_t_star": ref.scatter_t_star}}
     for r in runs:
         r["measures"] = {n: measures(ts, ps, r["rho_g_H"], r["scale"]) for n, (ts, ps) in r["gauges"].items()}
     dt = min(m["probe_interval_s"] for r in runs for m in r["measures"].values())
-    exp = {n: experiment_series(ref, n, dt, ref.H, g) for n in ref.series}
+    exp = {n: experiment_series(ref, n, dt, ref.H, ref.g) for n in ref.series}
     for n, m in exp.items():
         out["experiment"][n] = {"noise": m["noise"], "peak_1ms": m["peak"], "peak_t_star": m["peak_t_star"],
                                 "resampled_to_s": dt, "what": "the laboratory's median series resampled to the probe interval"}
