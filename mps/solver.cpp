@@ -189,7 +189,6 @@ void Solver::explicit_forces_(StepContext& c, Real dt) {
     held_appends_ = f.appends;
   }
   hold_.advance(dt);
-  const Vec2 cl = listed_centre_;
   const auto m = max_over_particles_each<2>(f.size(), [&](int i) {
     if (!f.role[i]) {  // buffer particles: moved by their boundary (step 5)
       f.u[i] += dt * (f.ax_explicit[i] + g.x);
@@ -197,11 +196,10 @@ void Solver::explicit_forces_(StepContext& c, Real dt) {
       f.x[i] += dt * f.u[i];
       f.y[i] += dt * f.v[i];
     }
-    const Real dx = f.x[i] - f.x_listed[i] - cl.x, dy = f.y[i] - f.y_listed[i] - cl.y;
-    return std::array<Real, 2>{f.role[i] ? Real(0) : f.u[i] * f.u[i] + f.v[i] * f.v[i], dx * dx + dy * dy};
+    return std::array<Real, 2>{f.role[i] ? Real(0) : f.u[i] * f.u[i] + f.v[i] * f.v[i], listed_offset2_(i)};
   });
   max_step_displacement_ = dt * std::sqrt(m[0]);
-  max_listed_displacement_ = std::sqrt(std::max(m[1], cl.x * cl.x + cl.y * cl.y));
+  max_listed_displacement_ = listed_distance_(m[1]);
 }
 
 void Solver::evaluate_explicit_forces_(StepContext& c) {
@@ -234,30 +232,13 @@ void Solver::evaluate_explicit_forces_(StepContext& c) {
   ++force_evaluations_;
 }
 
-// max_i |x_i - x_ref,i| over the fluid
-Real Solver::displacement_from_(const std::vector<Real>& x_ref, const std::vector<Real>& y_ref) const {
-  const FluidParticles& f = fluid_;
-  return std::sqrt(max_over_particles(f.size(), [&](int i) {
-    const Real dx = f.x[i] - x_ref[i], dy = f.y[i] - y_ref[i];
-    return dx * dx + dy * dy;
-  }));
-}
-
-Real Solver::held_displacement() const { return displacement_from_(fluid_.x_held, fluid_.y_held); }
-
 Real Solver::listed_displacement_() const {
-  const FluidParticles& f = fluid_;
-  const Vec2 c = listed_centre_;
-  const Real d2 = max_over_particles(f.size(), [&](int i) {
-    const Real dx = f.x[i] - f.x_listed[i] - c.x, dy = f.y[i] - f.y_listed[i] - c.y;
-    return dx * dx + dy * dy;
-  });
-  return std::sqrt(std::max(d2, c.x * c.x + c.y * c.y));
+  return listed_distance_(max_over_particles(fluid_.size(), [&](int i) { return listed_offset2_(i); }));
 }
 
 // 3. Number density at x*: fluid from fluid and walls; walls from fluid plus their static part;
-//    then the free surface, n* <= beta n0, of fluid and wall particles.
-//     The pair weights at x* are computed here and read again up to the pressure gradient.
+//    then the free surface, n* <= beta n0, of fluid and wall particles. The pair weights at x*
+//    are computed here and read again up to the pressure gradient.
 void Solver::number_density_(StepContext& c) {
   FluidParticles& f = fluid_;
   const bool walls = c.walls();
@@ -287,7 +268,6 @@ void Solver::number_density_(StepContext& c) {
 void Solver::pressure_gradient_(StepContext& c, Real dt) {
   FluidParticles& f = fluid_;
   scheme_->pressure_gradient(c);
-  const Vec2 cl = listed_centre_;
   const auto m = max_over_particles_each<2>(f.size(), [&](int i) {
     Real a2 = 0;
     if (!f.role[i]) {
@@ -298,11 +278,10 @@ void Solver::pressure_gradient_(StepContext& c, Real dt) {
       const Real ax = f.ax_explicit[i] + c.g.x + f.ax_pressure[i], ay = f.ay_explicit[i] + c.g.y + f.ay_pressure[i];
       a2 = ax * ax + ay * ay;
     }
-    const Real dx = f.x[i] - f.x_listed[i] - cl.x, dy = f.y[i] - f.y_listed[i] - cl.y;
-    return std::array<Real, 2>{a2, dx * dx + dy * dy};
+    return std::array<Real, 2>{a2, listed_offset2_(i)};
   });
   max_accel_ = std::sqrt(m[0]);
-  max_listed_displacement_ = std::max(max_listed_displacement_, std::sqrt(std::max(m[1], cl.x * cl.x + cl.y * cl.y)));
+  max_listed_displacement_ = std::max(max_listed_displacement_, listed_distance_(m[1]));
 }
 
 // Settling drag of the scene's start-up phase.
@@ -352,9 +331,7 @@ void Solver::erase_from_lists_(const std::vector<int>& erased, int before) {
 // force sqrt(DL/max(|a|_max, |g|)), the scheme's own limit ), or the scene's fixed dt (checked
 // against that limit in step()).
 Real Solver::next_dt_() const {
-  if (scene_.mps.fixed_dt) return *scene_.mps.fixed_dt;
-  // pressure gauges are read every probe interval, as a laboratory samples them: no longer steps
-  return stable_dt_();
+  return scene_.mps.fixed_dt ? *scene_.mps.fixed_dt : stable_dt_();
 }
 
 Real Solver::stable_dt_() const {

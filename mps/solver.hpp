@@ -15,6 +15,8 @@
 //
 // Each model is the scene's choice from its family (models/builtin.hpp); n0 and lambda come from
 // the full lattice for the scene's re and DL (lattice.hpp).
+#include <algorithm>
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <string>
@@ -95,9 +97,6 @@ class Solver {
     held_appends_ = fluid_.appends;
   }
   long explicit_force_evaluations() const { return force_evaluations_; }
-  /// max |x - x_held| over the fluid: how far the particles are from where the held
-  /// accelerations were evaluated.
-  Real held_displacement() const;
   const NeighbourList& fluid_neighbours() const { return ff_; }       // fluid -> fluid
   const NeighbourList& fluid_wall_neighbours() const { return fw_; }  // fluid -> wall
 
@@ -119,7 +118,14 @@ class Solver {
   void erase_from_lists_(const std::vector<int>& erased, int before);
   bool lists_hold_();
   Real listed_displacement_() const;  // max(|c|, max |x - x_listed - c|) over the fluid
-  Real displacement_from_(const std::vector<Real>& x_ref, const std::vector<Real>& y_ref) const;
+  /// |x_i - x_listed,i - c|^2, and max |d - c| from the largest of them (the walls' |0 - c| among them)
+  Real listed_offset2_(int i) const {
+    const Real dx = fluid_.x[i] - fluid_.x_listed[i] - listed_centre_.x, dy = fluid_.y[i] - fluid_.y_listed[i] - listed_centre_.y;
+    return dx * dx + dy * dy;
+  }
+  Real listed_distance_(Real offset2_max) const {
+    return std::sqrt(std::max(offset2_max, listed_centre_.x * listed_centre_.x + listed_centre_.y * listed_centre_.y));
+  }
   StepContext context_();
   template <class W> void weigh_pairs_(const W& w, int i);
   void explicit_forces_(StepContext& c, Real dt);

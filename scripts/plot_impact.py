@@ -43,6 +43,7 @@ import bisect
 import json
 import math
 import os
+import statistics
 import sys
 
 import matplotlib
@@ -95,10 +96,7 @@ def rms(values):
 
 
 def std(values):
-    if not values:
-        return float("nan")
-    m = sum(values) / len(values)
-    return math.sqrt(sum((v - m) ** 2 for v in values) / len(values))
+    return statistics.pstdev(values) if values else float("nan")
 
 
 class Reference:

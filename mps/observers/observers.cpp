@@ -1,7 +1,6 @@
 #include "mps/observers/observers.hpp"
 
 #include <cmath>
-#include <limits>
 #include <optional>
 
 #include "mps/loop.hpp"
