@@ -6,6 +6,7 @@ add_library(mps
   geometry.cpp
   solver.cpp
   models/builtin.cpp
+  models/viscous_hold.cpp
   schemes/weakly_compressible.cpp
   schemes/semi_implicit.cpp
   operators/pressure_poisson_amg.cpp

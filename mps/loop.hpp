@@ -4,15 +4,22 @@
 // functions of i and its neighbours; these helpers own the loop.
 #include <algorithm>
 #include <array>
+#include <type_traits>
 
 #include "mps/types.hpp"
 
 namespace mps {
 
+// Each thread calls its own copy of the function object: its captures are then locals the
+// compiler may keep in registers, not shared memory that every store of the loop might alias.
 template <class F>
 void for_each_particle(int n, F&& f) {
-#pragma omp parallel for schedule(static)
-  for (int i = 0; i < n; ++i) f(i);
+#pragma omp parallel
+  {
+    std::decay_t<F> g = f;
+#pragma omp for schedule(static)
+    for (int i = 0; i < n; ++i) g(i);
+  }
 }
 
 /// max over i of f(i) (>= 0 values; returns 0 for n = 0).
@@ -28,10 +35,14 @@ Real max_over_particles(int n, F&& f) {
 template <std::size_t K, class F>
 std::array<Real, K> max_over_particles_each(int n, F&& f) {
   Real m[K] = {};
-#pragma omp parallel for schedule(static) reduction(max : m[:K])
+#pragma omp parallel reduction(max : m[:K])
+  {
+    std::decay_t<F> g = f;
+#pragma omp for schedule(static)
   for (int i = 0; i < n; ++i) {
-    const std::array<Real, K> v = f(i);
+    const std::array<Real, K> v = g(i);
     for (std::size_t k = 0; k < K; ++k) m[k] = std::max(m[k], v[k]);
+  }
   }
   std::array<Real, K> out;
   for (std::size_t k = 0; k < K; ++k) out[k] = m[k];

@@ -41,6 +41,9 @@ class CellGrid {
   int cell_x(Real x) const { return clamp_(static_cast<int>((x - origin_.x) * inv_h_), nx_); }
   int cell_y(Real y) const { return clamp_(static_cast<int>((y - origin_.y) * inv_h_), ny_); }
 
+  Vec2 origin() const { return origin_; }
+  Real inverse_cell_size() const { return inv_h_; }
+
  private:
   static int clamp_(int c, int n) { return c < 0 ? 0 : (c >= n ? n - 1 : c); }
   Vec2 origin_;

@@ -23,7 +23,9 @@ struct FluidParticles {
   // accelerations: the explicit part without gravity (viscous + turbulent, held over the steps
   // of models/viscous_hold.hpp) and the pressure part (scratch of each step)
   std::vector<Real> ax_explicit, ay_explicit, ax_pressure, ay_pressure;
-  std::vector<Real> x_held, y_held;  // where the held explicit accelerations were evaluated
+  // the hold of the explicit accelerations (models/viscous_hold.hpp): x^{n-1}, each particle's
+  // travel relative to its neighbours and the time since its evaluation
+  std::vector<Real> x_last, y_last, held_travel, held_time;
   // LES-SPS at x^n (kept only when the scene has turbulence): eddy viscosity, tau / rho
   bool sps = false;
   std::vector<Real> nu_t, tau_xx, tau_xy, tau_yy;
@@ -81,7 +83,8 @@ struct FluidParticles {
   }
   template <class F>
   void for_each_real(F&& f) {
-    for (auto* a : {&x, &y, &u, &v, &p, &n, &x_listed, &y_listed, &ax_explicit, &ay_explicit, &ax_pressure, &ay_pressure, &x_held, &y_held})
+    for (auto* a : {&x, &y, &u, &v, &p, &n, &x_listed, &y_listed, &ax_explicit, &ay_explicit, &ax_pressure, &ay_pressure, &x_last, &y_last, &held_travel,
+                   &held_time})
       f(*a);
     if (sps)
       for (auto* a : {&nu_t, &tau_xx, &tau_xy, &tau_yy}) f(*a);

@@ -203,7 +203,7 @@ struct Scene {
     } shifting;
     Real cfl = 0.2;               // dt <= cfl DL / (c0 + u_max); semi-implicit: cfl DL / u_max
     Real viscous_number = 0.125;  // dt <= viscous_number DL^2 / nu
-    Real viscous_hold_over_DL = 0.1;  // viscous and SPS accelerations held while particles move this far about their common shift (models/viscous_hold.hpp)
+    Real viscous_hold_over_DL = 0.1;  // each particle's viscous and SPS accelerations held while its pairs' separations change less than twice this (models/viscous_hold.hpp)
     Real force_number = 0.25;     // dt <= force_number sqrt(DL / |a|_max); semi-implicit default 0.1
     Real min_dt = 1e-9;           // s; a smaller dt is a collapse
     std::optional<Real> fixed_dt; // s; every step takes it (stability campaigns): a step whose

@@ -181,7 +181,7 @@ std::vector<SceneKey> mps_keys() {
       number("mps.time_step.cfl", Range{0, 1, true, false}, "", 0.2, "dt <= cfl DL / (c0 + u_max); semi-implicit: cfl DL / u_max"),
       number("mps.time_step.viscous_number", Range{0, 0.5, true, false}, "", 0.125, "laminar: dt <= viscous_number DL^2 / nu"),
       number("mps.time_step.viscous_hold_over_DL", Range{0, 0.5}, "", 0.1,
-             "the viscous and SPS accelerations are held over the steps in which no particle moves more than this many DL, about the flow's common shift, from where they were evaluated (docs/method.md, held viscous forces); 0: evaluated every step"),
+             "each particle's viscous and SPS accelerations are held over the steps in which none of its pairs changes its separation by more than twice this many DL since they were evaluated (docs/method.md, held viscous forces); 0: evaluated every step"),
       number("mps.time_step.force_number", Range{0, 1, true, false}, "", 0.25, "dt <= force_number sqrt(DL / |a|_max)",
              "0.25; 0.1 with the semi-implicit scheme"),
       number("mps.time_step.min_dt", positive, "s", 1e-9, "a smaller dt is a collapse"),

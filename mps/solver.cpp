@@ -76,7 +76,8 @@ Solver::Solver(const Scene& scene, InitialParticles particles, const Models& mod
   wf_.reset(wall_.size(), capacity);
   refresh_diagnostics();
   max_accel_ = std::hypot(scene.gravity.x, scene.gravity.y);
-  hold_.travel_limit = scene.mps.viscous_hold_over_DL * scene.mps.DL;
+  hold_.reset(scene.mps.viscous_hold_over_DL * scene.mps.DL, fluid_grid_, total_particles_);
+  for (int i = 0; i < fluid_.size(); ++i) clear_held(fluid_, i);
   // pairs within alpha DL + 0.05 DL at x* are the collision model's candidates (PairWeights::near)
   if (scene.mps.collision.model != "none") near_distance_ = (scene.mps.collision.distance_over_DL + 0.05) * scene.mps.DL;
   clock_.dt = next_dt_();
@@ -132,9 +133,9 @@ void Solver::find_neighbours_(bool at_listed) {
   listed_centre_ = {0, 0};
   fluid_grid_.bin(f.x_listed.data(), f.y_listed.data(), nf);
   const auto& order = fluid_grid_.order();
-  reorder_(order, f.x, f.y, f.x_listed, f.y_listed, f.u, f.v, f.p, f.n, f.id, f.free_surface, f.role, f.ax_explicit, f.ay_explicit, f.x_held,
-           f.y_held);
-  if (f.sps) reorder_(order, f.nu_t);
+  reorder_(order, f.x, f.y, f.x_listed, f.y_listed, f.u, f.v, f.p, f.n, f.id, f.free_surface, f.role, f.ax_explicit, f.ay_explicit, f.x_last,
+           f.y_last, f.held_travel, f.held_time);
+  if (f.sps) reorder_(order, f.nu_t, f.tau_xx, f.tau_xy, f.tau_yy);  // the held stress: the due particles' neighbours'
   const Real radius = re_ + skin_;
   const Real *xl = f.x_listed.data(), *yl = f.y_listed.data();
   find_neighbours(fluid_grid_, xl, yl, xl, yl, nf, nullptr, radius, true, ff_);
@@ -154,23 +155,15 @@ void Solver::find_neighbours_(bool at_listed) {
 // dt |u|_max. It is measured at x* and x^{n+1} (max_listed_displacement_, a health check).
 bool Solver::lists_hold_() {
   const FluidParticles& f = fluid_;
-  const auto m = max_over_particles_each<9>(f.size(), [&](int i) {
+  const auto m = max_over_particles_each<5>(f.size(), [&](int i) {
     const Real dx = f.x[i] - f.x_listed[i], dy = f.y[i] - f.y_listed[i];
-    const Real hx = f.x[i] - f.x_held[i], hy = f.y[i] - f.y_held[i];
-    return std::array<Real, 9>{dx, -dx, dy, -dy, f.u[i] * f.u[i] + f.v[i] * f.v[i], hx, -hx, hy, -hy};
+    return std::array<Real, 5>{dx, -dx, dy, -dy, f.u[i] * f.u[i] + f.v[i] * f.v[i]};
   });
   speed_n_ = std::sqrt(m[4]);
-  // the held forces' displacement about its own common shift (models/viscous_hold.hpp, eq. 1)
-  const Vec2 held_centre = box_centre_(&m[5]);
-  const bool listed = lists_held(), held = hold_.valid;  // without a hold, due() reads no displacement
-  if (listed) listed_centre_ = box_centre_(&m[0]);
-  if (!listed && !held) return false;
-  const auto d = max_over_particles_each<2>(f.size(), [&](int i) {
-    return std::array<Real, 2>{listed ? listed_offset2_(i) : Real(0), held ? offset2_(i, f.x_held, f.y_held, held_centre) : Real(0)};
-  });
-  held_displacement_n_ = held ? distance_about_(d[1], held_centre) : Real(0);
-  if (!listed) return false;
-  return listed_distance_(d[0]) + 2 * step_move_(clock_.dt) < 0.5 * skin_;
+  if (!lists_held()) return false;
+  listed_centre_ = box_centre_(&m[0]);
+  const Real d = max_over_particles(f.size(), [&](int i) { return listed_offset2_(i); });
+  return listed_distance_(d) + 2 * step_move_(clock_.dt) < 0.5 * skin_;
 }
 
 // The bound on this step's move of a particle: the larger of the last step's travel and dt |u|_max,
@@ -188,20 +181,15 @@ void Solver::weigh_pairs_(const W& w, int i) {
 }
 
 // 2. Explicit forces at x^n: a = a_visc + a_turb + g, then u* = u^n + dt a, x* = x^n + dt u*. The
-//    viscous and turbulent part is evaluated when models/viscous_hold.hpp says it is due, else
-//    held from the step that evaluated it (FluidParticles::ax_explicit, ay_explicit). The pair
-//    weights at x^n are computed in the turbulence model's pass (its stress) or, without one, in
-//    the forces' pass, where a model reads them.
+//    viscous and turbulent part of each particle is evaluated when models/viscous_hold.hpp says it
+//    is due, else held from the step that evaluated it (FluidParticles::ax_explicit, ay_explicit).
+//    The pair weights at x^n of a due particle's rows are computed in the turbulence model's pass
+//    (its stress) or, without one, in the forces' pass, where a model reads them.
 void Solver::explicit_forces_(StepContext& c, Real dt) {
   FluidParticles& f = fluid_;
   const Vec2 g = c.g;
-  const Real move = step_move_(dt);
-  const bool held = hold_.valid && held_appends_ == f.appends;
-  if (!held || hold_.due(held_displacement_n_, move, dt)) {
-    evaluate_explicit_forces_(c);
-    held_appends_ = f.appends;
-  }
-  hold_.advance(dt);
+  const std::vector<int>& due = hold_.due(f, fluid_grid_, fw_, step_move_(dt), dt);
+  if (!due.empty()) evaluate_explicit_forces_(c, due);
   const auto m = max_over_particles_each<2>(f.size(), [&](int i) {
     if (!f.role[i]) {  // buffer particles: moved by their boundary (step 5)
       f.u[i] += dt * (f.ax_explicit[i] + g.x);
@@ -215,19 +203,22 @@ void Solver::explicit_forces_(StepContext& c, Real dt) {
   max_listed_displacement_ = listed_distance_(m[1]);
 }
 
-void Solver::evaluate_explicit_forces_(StepContext& c) {
+// The due particles' accelerations; the others' stress (with SPS) is held where they were evaluated.
+void Solver::evaluate_explicit_forces_(StepContext& c, const std::vector<int>& due) {
   FluidParticles& f = fluid_;
   const bool stress = turbulence_->keeps_stress();
   const bool weigh = viscosity_->reads_pairs() && !stress;
+  const int n = static_cast<int>(due.size());
   ff_weights_.set_near_distance(0);
   fw_weights_.set_near_distance(0);
   std::visit([&](const auto& w) {
     if (stress)
-      for_each_particle(f.size(), [&](int i) {
-        weigh_pairs_(w, i);
-        turbulence_->prepare(c, i);
+      for_each_particle(n, [&](int k) {
+        weigh_pairs_(w, due[k]);
+        turbulence_->prepare(c, due[k]);
       });
-    for_each_particle(f.size(), [&](int i) {
+    for_each_particle(n, [&](int k) {
+      const int i = due[k];
       if (weigh) weigh_pairs_(w, i);
       Vec2 a = turbulence_->acceleration(c, i);
       a += viscosity_->acceleration(c, i);
@@ -238,11 +229,7 @@ void Solver::evaluate_explicit_forces_(StepContext& c) {
   const Real DL = scene_.mps.DL;
   const Real nu_t_max = stress ? max_over_particles(f.size(), [&](int i) { return f.nu_t[i]; }) : Real(0);
   hold_.evaluated(held_viscous_limit(viscosity_->time_step_limit(DL), nu_t_max, scene_.mps.viscous_number, DL));
-  if (hold_.valid) {
-    f.x_held.assign(f.x.begin(), f.x.end());
-    f.y_held.assign(f.y.begin(), f.y.end());
-  }
-  ++force_evaluations_;
+  force_evaluations_ += n;
 }
 
 Real Solver::listed_displacement_() const {
@@ -320,7 +307,9 @@ void Solver::settle_(Real dt) {
 void Solver::open_boundaries_(Real dt) {
   const Real ramp = scene_.inflow->uniform_start ? Real(1) : ramp_at_(clock_.t);
   const bool held = lists_held();
+  const int entering = fluid_.size();
   if (auto e = inflow_->step(fluid_, pool_, dt, ramp)) boundary_failure_ = e;
+  for (int i = entering; i < fluid_.size(); ++i) clear_held(fluid_, i);  // appended: due at the next step
   const bool appended = fluid_.layout_changes != listed_layout_;
   const int before = fluid_.size();
   if (auto e = outflow_->step(fluid_, pool_, dt, ramp)) boundary_failure_ = e;

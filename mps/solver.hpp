@@ -5,7 +5,7 @@
 //      moved the skin relative to one another since they were built, else rebuilt from a
 //      cell-linked list with the particles reordered by cell
 //   2. explicit forces: viscosity + turbulence + g -> u*, x* (the first two evaluated at x^n, or
-//      held from an earlier step: models/viscous_hold.hpp)
+//      held from an earlier step, particle by particle: models/viscous_hold.hpp)
 //   3. number density n* -> free surface (n* <= beta n0) -> p by the pressure scheme (schemes/:
 //      an equation of state, or a pressure Poisson equation)
 //   4. the scheme's pressure gradient                -> u^{n+1}, x^{n+1}
@@ -90,13 +90,14 @@ class Solver {
     max_step_displacement_ = step_displacement;
   }
   long list_builds() const { return list_builds_; }  // by the steps since the solver was made
-  /// The held viscous and turbulent accelerations (FluidParticles::ax_explicit, ay_explicit, and
-  /// nu_t with SPS) and how far they have been held; a checkpoint carries them.
-  const ViscousHold& viscous_hold() const { return hold_; }
-  void resume_viscous_hold(const ViscousHold& h) {
-    hold_ = h;
-    held_appends_ = fluid_.appends;
-  }
+  /// The hold of the viscous and turbulent accelerations (models/viscous_hold.hpp): their eq. 2
+  /// limit; the particles carry the held accelerations, stress and travel, and a checkpoint both.
+  Real viscous_hold_limit() const { return hold_.elapsed_limit; }
+  void resume_viscous_hold(Real elapsed_limit) { hold_.elapsed_limit = elapsed_limit; }
+  bool holds_explicit_forces() const { return scene_.mps.viscous_hold_over_DL > 0; }
+  /// The particles whose accelerations the last step evaluated (the others held theirs).
+  const std::vector<int>& explicit_forces_evaluated() const { return hold_.last_due(); }
+  /// Particle evaluations of the viscous and turbulent accelerations by the steps so far.
   long explicit_force_evaluations() const { return force_evaluations_; }
   const NeighbourList& fluid_neighbours() const { return ff_; }       // fluid -> fluid
   const NeighbourList& fluid_wall_neighbours() const { return fw_; }  // fluid -> wall
@@ -140,7 +141,7 @@ class Solver {
   StepContext context_();
   template <class W> void weigh_pairs_(const W& w, int i);
   void explicit_forces_(StepContext& c, Real dt);
-  void evaluate_explicit_forces_(StepContext& c);  // a_visc + a_turb at x^n into ax_explicit, ay_explicit
+  void evaluate_explicit_forces_(StepContext& c, const std::vector<int>& due);  // a_visc + a_turb at x^n into ax_explicit, ay_explicit
   void number_density_(StepContext& c);
   void pressure_gradient_(StepContext& c, Real dt);
   void settle_(Real dt);
@@ -177,16 +178,16 @@ class Solver {
   PhaseTimes phase_times_;
   Clock clock_;
   Real max_step_displacement_ = 0, max_accel_ = 0;
-  // the held viscous and turbulent accelerations, valid for the particle set of held_appends_
+  // the hold of the viscous and turbulent accelerations
   ViscousHold hold_;
-  long held_appends_ = -1, force_evaluations_ = 0;
+  long force_evaluations_ = 0;
   Real near_distance_ = 0;  // the number density's rows flag the pairs within it at x*
   // the neighbour lists: built at x_listed, for the particle set of layout_changes = listed_layout_
   bool lists_current_ = false, resume_at_listed_ = false;
   long listed_layout_ = -1, list_builds_ = 0;
   std::vector<int> kept_, new_index_;  // erase_from_lists_: old index of each kept particle, new of each old
   NeighbourList list_scratch_;
-  Real speed_n_ = 0, held_displacement_n_ = 0;  // at x^n, from lists_hold_'s passes: |u|_max, max |x - x_held - c_held|
+  Real speed_n_ = 0;  // |u|_max at x^n, from lists_hold_'s pass
   Vec2 listed_centre_{0, 0};          // c: the centre of the box of x - x_listed at x^n (with 0, the walls')
   Real max_listed_displacement_ = 0;  // the largest listed_displacement_() at x* and x^{n+1} of this step
   // reorder scratch (reused every step), one per element type

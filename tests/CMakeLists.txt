@@ -24,6 +24,7 @@ add_executable(unit_tests
   test_collision.cpp
   test_lattice.cpp
   test_model_registry.cpp
+  test_viscous_hold.cpp
   test_shifting.cpp
 )
 target_link_libraries(unit_tests PRIVATE mps compare_lib GTest::gtest GTest::gtest_main)

@@ -78,40 +78,46 @@ TEST(ModelRegistry, AToyViscosityIsOneClassAndOneRegistrationLine) {
 }
 
 // The held explicit force (models/viscous_hold.hpp): the drag evaluated at one step, a = -u_e / tau,
-// is applied unchanged until the block has drifted hold DL (eq. 1) or the held time reaches the
-// drag's own limit tau / 10 (eq. 2), so u falls by dt u_e / tau each step; the evaluations come
-// as often as the two bounds allow and no oftener.
-TEST(ViscousHold, AHeldDragActsAsEvaluatedUntilTheBlockHasDriftedHoldDL) {
+// is applied unchanged while the hold lasts, so u falls by dt u_e / tau each step. The block drifts
+// as a whole, far from the walls: no pair's separation changes, so eq. 1 never ends a hold, and
+// eq. 2 ends each after the drag's own limit tau / 10, while the block drifts several times hold DL.
+TEST(ViscousHold, AHeldDragActsAsEvaluatedForEq2sIntervalWhileTheBlockDriftsAsAWhole) {
   const mps::Models models = with_drag();
-  const double hold = 0.1, DL = 0.005;
+  const double hold = 0.1, DL = 0.005, u_start = 4 * u0;
   const mps::Scene scene = mps::parse_scene(drifting_block("rayleigh_drag", hold), "drifting_block.json", {}, models);
   mps::Solver solver(scene, mps::build_particles(scene), models);
-  for (auto& u : solver.fluid_state().u) u = u0;
-  double expected = u0, u_e = u0, held_since = 0, x_e = 0;
+  for (auto& u : solver.fluid_state().u) u = u_start;
+  const int n = solver.fluid().size();
+  double expected = u_start, u_e = u_start, held_since = 0, x_e = 0, dt_max = 0, drift = 0;
   long evaluations = 0, steps = 0;
   while (solver.clock().t < 0.1) {
     const double dt = solver.clock().dt, x = solver.fluid().x[0];
+    dt_max = std::max(dt_max, dt);
     const long before = solver.explicit_force_evaluations();
     ASSERT_FALSE(solver.step().has_value());
     ++steps;
-    if (solver.explicit_force_evaluations() > before) {  // evaluated at this step's start
+    const long evaluated = solver.explicit_force_evaluations() - before;
+    ASSERT_TRUE(evaluated == 0 || evaluated == n) << "the block's particles are due together";
+    if (evaluated > 0) {  // evaluated at this step's start
+      if (evaluations > 0) EXPECT_GT(solver.clock().t - dt - held_since, tau / 10 - 2 * dt_max) << "a hold ended before eq. 2's limit";
       u_e = expected;
       held_since = solver.clock().t - dt;
       x_e = x;
       ++evaluations;
     } else {
       EXPECT_LE(solver.clock().t - held_since, tau / 10 * (1 + 1e-12)) << "eq. 2";
-      EXPECT_LE(std::abs(x - x_e), hold * DL * (1 + 1e-12)) << "eq. 1";
+      drift = std::max(drift, std::abs(solver.fluid().x[0] - x_e));
     }
     expected -= dt * u_e / tau;
   }
-  for (int i = 0; i < solver.fluid().size(); ++i) ASSERT_NEAR(solver.fluid().u[i], expected, 1e-12 * u0) << i;
+  for (int i = 0; i < n; ++i) ASSERT_NEAR(solver.fluid().u[i], expected, 1e-12 * u_start) << i;
   // the drag held over a tenth of tau decays u by (1 - 0.1)^20 in 2 tau, the evaluated-every-step
   // drag by exp(-2): 10% apart, so the held run is seen to hold
-  EXPECT_GT(expected / (u0 * std::exp(-2.0)), 0.87);
-  EXPECT_LT(expected / (u0 * std::exp(-2.0)), 0.93);
+  EXPECT_GT(expected / (u_start * std::exp(-2.0)), 0.87);
+  EXPECT_LT(expected / (u_start * std::exp(-2.0)), 0.93);
   EXPECT_LT(evaluations, steps / 4);
   EXPECT_GE(evaluations, 20);  // 0.1 s in holds of at most tau / 10 = 5 ms
+  EXPECT_GT(drift, 2 * hold * DL) << "the block's common drift ended the holds";
 }
 
 TEST(ModelRegistry, TheSceneKeyAcceptsARegisteredNameAndListsTheRegistryOtherwise) {

@@ -36,15 +36,16 @@ void write_checkpoint(const std::string& path, const Solver& solver, const RunPr
       h5::write(fg.get(), "x_listed", f.x_listed);
       h5::write(fg.get(), "y_listed", f.y_listed);
     }
-    // the held viscous and turbulent accelerations (models/viscous_hold.hpp), while they hold
-    const ViscousHold& hold = solver.viscous_hold();
-    if (hold.valid) {
-      h5::write(fg.get(), "ax_held", f.ax_explicit);
-      h5::write(fg.get(), "ay_held", f.ay_explicit);
-      h5::write(fg.get(), "x_held", f.x_held);
-      h5::write(fg.get(), "y_held", f.y_held);
-      if (f.sps) h5::write(fg.get(), "nu_t_held", f.nu_t);
-      h5::write(fg.get(), "hold", std::vector<Real>{hold.elapsed, hold.elapsed_limit});
+    // the held viscous and turbulent accelerations (models/viscous_hold.hpp): each particle's,
+    // with its stress, x^{n-1}, travel and held time
+    if (solver.holds_explicit_forces()) {
+      for (auto [name, a] : {std::pair{"ax_held", &f.ax_explicit}, {"ay_held", &f.ay_explicit}, {"x_last", &f.x_last}, {"y_last", &f.y_last},
+                             {"held_travel", &f.held_travel}, {"held_time", &f.held_time}})
+        h5::write(fg.get(), name, *a);
+      if (f.sps)
+        for (auto [name, a] : {std::pair{"nu_t_held", &f.nu_t}, {"tau_xx_held", &f.tau_xx}, {"tau_xy_held", &f.tau_xy}, {"tau_yy_held", &f.tau_yy}})
+          h5::write(fg.get(), name, *a);
+      h5::write(fg.get(), "hold_limit", std::vector<Real>{solver.viscous_hold_limit()});
     }
     if (solver.open()) {  // the storage pool and the state of the open boundaries
       h5::Handle og = h5::create_group(r, "open_boundaries");
@@ -113,19 +114,17 @@ RunProgress read_checkpoint(const std::string& path, Solver& solver, const std::
     f.y_listed = h5::read<Real>(fg.get(), "y_listed");
   }
   solver.resume_lists(listed, h5::has_attr(r, "step_displacement") ? h5::read_attr_double(r, "step_displacement") : Real(0));
-  // a checkpoint without them evaluates them at its first step
-  if (h5::exists(fg.get(), "hold")) {
-    f.ax_explicit = h5::read<Real>(fg.get(), "ax_held");
-    f.ay_explicit = h5::read<Real>(fg.get(), "ay_held");
-    f.x_held = h5::read<Real>(fg.get(), "x_held");
-    f.y_held = h5::read<Real>(fg.get(), "y_held");
-    if (f.sps && h5::exists(fg.get(), "nu_t_held")) f.nu_t = h5::read<Real>(fg.get(), "nu_t_held");
-    const auto h = h5::read<Real>(fg.get(), "hold");
-    ViscousHold hold = solver.viscous_hold();
-    hold.elapsed = h.at(0);
-    hold.elapsed_limit = h.at(1);
-    hold.valid = true;
-    solver.resume_viscous_hold(hold);
+  // a checkpoint without them evaluates every particle's at its first step
+  if (h5::exists(fg.get(), "hold_limit") && (!f.sps || h5::exists(fg.get(), "tau_xx_held"))) {
+    for (auto [name, a] : {std::pair{"ax_held", &f.ax_explicit}, {"ay_held", &f.ay_explicit}, {"x_last", &f.x_last}, {"y_last", &f.y_last},
+                           {"held_travel", &f.held_travel}, {"held_time", &f.held_time}})
+      *a = h5::read<Real>(fg.get(), name);
+    if (f.sps)
+      for (auto [name, a] : {std::pair{"nu_t_held", &f.nu_t}, {"tau_xx_held", &f.tau_xx}, {"tau_xy_held", &f.tau_xy}, {"tau_yy_held", &f.tau_yy}})
+        *a = h5::read<Real>(fg.get(), name);
+    solver.resume_viscous_hold(h5::read<Real>(fg.get(), "hold_limit").at(0));
+  } else {
+    for (int i = 0; i < f.size(); ++i) clear_held(f, i);
   }
   if (solver.open()) {
     h5::Handle og = h5::open_group(r, "open_boundaries");
