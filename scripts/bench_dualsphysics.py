@@ -19,7 +19,6 @@ import sys
 import xml.etree.ElementTree as ET
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from bench_compare import mps_bench  # noqa: E402
 from weirlab.cli import Parser  # noqa: E402
 from weirlab.files import write_text  # noqa: E402
 
@@ -50,6 +49,12 @@ def column_width_mps():
 
 def last_json(out):
     return json.loads([l for l in out.splitlines() if l.strip().startswith("{")][-1])
+
+
+def mps_bench(binary, particles, threads, span):
+    """The JSON line of `mps bench --particles N --threads T --span S`: the collapse from rest."""
+    cmd = [binary, "bench", "--particles", str(particles), "--threads", str(threads), "--span", "%.6g" % span]
+    return last_json(subprocess.run(cmd, check=True, capture_output=True, text=True).stdout)
 
 
 def main():
