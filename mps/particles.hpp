@@ -33,7 +33,6 @@ struct FluidParticles {
   int size() const { return static_cast<int>(x.size()); }
   void resize(int count) {
     ++layout_changes;
-    ++appends;
     for_each_real([&](std::vector<Real>& a) { a.assign(count, 0); });
     id.assign(count, 0);
     role.assign(count, 0);
@@ -49,8 +48,6 @@ struct FluidParticles {
   /// Particles removed or appended since the set was made: the neighbour lists' indices hold
   /// while it is unchanged.
   long layout_changes = 0;
-  /// Particles appended since the set was made (they carry no held explicit acceleration).
-  long appends = 0;
   /// Removes the particles `erased` (ascending indices), the others keeping their order: a set
   /// in the neighbour lists' cell order stays in it (erase_from_lists in neighbour_search.hpp).
   void erase(std::span<const int> erased) {
@@ -63,7 +60,6 @@ struct FluidParticles {
   }
   void append(Real x_, Real y_, Real u_, Real v_, std::int32_t id_, Role role_) {
     ++layout_changes;
-    ++appends;
     for_each_real([&](std::vector<Real>& a) { a.push_back(0); });
     x.back() = x_, y.back() = y_, u.back() = u_, v.back() = v_;
     id.push_back(id_);

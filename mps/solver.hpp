@@ -127,17 +127,18 @@ class Solver {
   void erase_from_lists_(const std::vector<int>& erased, int before);
   bool lists_hold_();
   Real listed_displacement_() const;  // max(|c|, max |x - x_listed - c|) over the fluid
-  /// A displacement d = x - x_ref about the common shift c: |d_i - c|^2, c the centre of the box
-  /// whose maxima {d_x, -d_x, d_y, -d_y} are m[0..3], and max |d - c| from the largest |d_i - c|^2
-  /// (the walls' d = 0 among them).
-  Real offset2_(int i, const std::vector<Real>& x_ref, const std::vector<Real>& y_ref, Vec2 c) const {
-    const Real dx = fluid_.x[i] - x_ref[i] - c.x, dy = fluid_.y[i] - y_ref[i] - c.y;
+  /// The displacement d = x - x_listed about the common shift c: |d_i - c|^2, c the centre of the
+  /// box whose maxima {d_x, -d_x, d_y, -d_y} are m[0..3], and max |d - c| from the largest
+  /// |d_i - c|^2 (the walls' d = 0 among them).
+  Real listed_offset2_(int i) const {
+    const Real dx = fluid_.x[i] - fluid_.x_listed[i] - listed_centre_.x, dy = fluid_.y[i] - fluid_.y_listed[i] - listed_centre_.y;
     return dx * dx + dy * dy;
   }
   static Vec2 box_centre_(const Real* m) { return {0.5 * (m[0] - m[1]), 0.5 * (m[2] - m[3])}; }
-  static Real distance_about_(Real offset2_max, Vec2 c) { return std::sqrt(std::max(offset2_max, c.x * c.x + c.y * c.y)); }
-  Real listed_offset2_(int i) const { return offset2_(i, fluid_.x_listed, fluid_.y_listed, listed_centre_); }
-  Real listed_distance_(Real offset2_max) const { return distance_about_(offset2_max, listed_centre_); }
+  Real listed_distance_(Real offset2_max) const {
+    const Vec2 c = listed_centre_;
+    return std::sqrt(std::max(offset2_max, c.x * c.x + c.y * c.y));
+  }
   StepContext context_();
   template <class W> void weigh_pairs_(const W& w, int i);
   void explicit_forces_(StepContext& c, Real dt);

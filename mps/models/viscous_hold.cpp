@@ -1,6 +1,7 @@
 #include "mps/models/viscous_hold.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "mps/loop.hpp"
 

@@ -27,7 +27,7 @@
 // its cell of the lists' build (neighbour_search.hpp), so with B the box of the d_j of those
 // cells (and of 0 where i has wall neighbours), max_j |d_i - d_j| <= the distance from d_i to the
 // farthest corner of B.
-#include <cmath>
+#include <algorithm>
 #include <limits>
 #include <vector>
 
